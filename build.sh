@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# kinsim build entry point.
+#   ./build.sh build   install missing Debian packages, configure Release, build into build/
+#   ./build.sh test    build, then run every test with ctest
+#   ./build.sh demo    build, then render (and analyse) the default scene into out/demo/
+#   ./build.sh install [PREFIX]   build, then install the libraries, CMake package and kinsim
+set -euo pipefail
+cd "$(dirname "$0")"
+
+BUILD_DIR=${KINSIM_BUILD_DIR:-build}
+JOBS=${KINSIM_JOBS:-$(nproc)}
+
+# Everything kinsim needs, from Debian 12's archive only.
+PACKAGES=(
+  build-essential cmake pkg-config git
+  libembree-dev libassimp-dev libtinygltf-dev libeigen3-dev libpcl-dev libopenexr-dev
+  libosmesa6-dev libflann-dev libsvm-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libpng-dev libtbb-dev libgtest-dev libbenchmark-dev assimp-testmodels
+)
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "build.sh: installing ${missing[*]}" >&2
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+configure_and_build() {
+  install_packages
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release "$@"
+  cmake --build "$BUILD_DIR" -j "$JOBS"
+}
+
+cmd=${1:-build}
+shift || true
+case "$cmd" in
+  build)
+    configure_and_build "$@"
+    ;;
+  test)
+    configure_and_build
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" "$@"
+    ;;
+  demo)
+    configure_and_build
+    rm -rf out/demo
+    "$BUILD_DIR/harness/kinsim" demo --out out/demo "$@"
+    ;;
+  install)
+    prefix=${1:-/usr/local}
+    configure_and_build -DCMAKE_INSTALL_PREFIX="$prefix"
+    cmake --install "$BUILD_DIR"
+    ;;
+  *)
+    echo "usage: ./build.sh build|test|demo|install [PREFIX]" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,44 @@
+#include "harness/scene_options.hpp"
+
+#include "harness/command.hpp"
+#include "render/scene/default_scene.hpp"
+
+#ifndef KINSIM_SOURCE_DIR
+#define KINSIM_SOURCE_DIR "."
+#endif
+
+namespace kinsim::cli {
+
+void SceneOptions::add_overrides(CLI::App* cmd) {
+  cmd->add_option("--sensor", sensor, "Sensor preset: kinect-vga (640x480) or kinect-qvga (320x240)");
+  cmd->add_option("--frames", frames, "Number of frames (overrides the scene's)");
+  cmd->add_option("--seed", seed, "Random seed (overrides the scene's)");
+  cmd->add_option("--noise", noise, "Noise model: none (overrides the scene's)");
+}
+
+SceneSpec SceneOptions::load() const {
+  SceneSpec spec = scene.empty()
+                       ? parse_scene(default_scene_yaml(), default_scene_name(),
+                                     std::filesystem::path(KINSIM_SOURCE_DIR) / "scenes")
+                       : load_scene(scene);
+  if (!sensor.empty()) {
+    auto preset = SensorModel::preset(sensor);
+    if (!preset) throw UsageError("--sensor: unknown sensor '" + sensor + "' (expected kinect-vga or kinect-qvga)");
+    spec.sensor = *preset;
+  }
+  if (frames) {
+    if (*frames < 1) throw UsageError("--frames must be >= 1, got " + std::to_string(*frames));
+    spec.frames = *frames;
+  }
+  if (seed) {
+    if (*seed < 0) throw UsageError("--seed must be >= 0");
+    spec.seed = static_cast<std::uint64_t>(*seed);
+  }
+  if (!noise.empty()) {
+    if (noise == "none") spec.noise.model = NoiseConfig::Model::kNone;
+    else throw UsageError("--noise: unknown noise model '" + noise + "' (expected none)");
+  }
+  return spec;
+}
+
+}  // namespace kinsim::cli

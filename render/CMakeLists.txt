@@ -1,0 +1,47 @@
+# kinsim::render — scene model, mesh import, sensor, Embree casting, noise, writers.
+# Each stage compiles as its own object library (so it builds and tests alone); together they
+# form the one installed static library.
+set(KINSIM_RENDER_DEPS embree assimp::assimp TinyGLTF::TinyGLTF yaml-cpp
+    nlohmann_json::nlohmann_json PNG::PNG OpenEXR::OpenEXR TBB::tbb)
+set(KINSIM_RENDER_PARTS)
+
+function(kinsim_render_part name)
+  set(patterns)
+  foreach(p ${ARGN})
+    list(APPEND patterns ${CMAKE_CURRENT_SOURCE_DIR}/${p})
+  endforeach()
+  file(GLOB sources CONFIGURE_DEPENDS ${patterns})
+  if(NOT sources)
+    return()
+  endif()
+  add_library(kinsim_render_${name} OBJECT ${sources})
+  target_compile_definitions(kinsim_render_${name} PRIVATE KINSIM_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(kinsim_render_${name}
+    PUBLIC kinsim::common Eigen3::Eigen ${KINSIM_RENDER_DEPS} PRIVATE kinsim_warnings)
+  set(KINSIM_RENDER_PARTS ${KINSIM_RENDER_PARTS} kinsim_render_${name} PARENT_SCOPE)
+endfunction()
+
+kinsim_render_part(mesh mesh/*.cpp sensor/*.cpp frame/*.cpp ../meshes/procedural/*.cpp)
+kinsim_render_part(io io/*.cpp)
+kinsim_render_part(scene scene/*.cpp)
+# The default scene is compiled in (see render/scene/default_scene.hpp).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/default.yaml)
+file(READ ${PROJECT_SOURCE_DIR}/scenes/default.yaml KINSIM_DEFAULT_SCENE)
+configure_file(scene/default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp @ONLY)
+target_sources(kinsim_render_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
+kinsim_render_part(cast cast/*.cpp noise/*.cpp sequence/*.cpp)
+
+set(objects)
+foreach(part ${KINSIM_RENDER_PARTS})
+  list(APPEND objects $<TARGET_OBJECTS:${part}>)
+endforeach()
+add_library(kinsim_render STATIC ${objects})
+add_library(kinsim::render ALIAS kinsim_render)
+set_target_properties(kinsim_render PROPERTIES EXPORT_NAME render OUTPUT_NAME kinsim_render
+  LINKER_LANGUAGE CXX)
+target_link_libraries(kinsim_render PUBLIC kinsim::common Eigen3::Eigen
+  PRIVATE ${KINSIM_RENDER_DEPS})
+install(TARGETS kinsim_render EXPORT kinsimTargets)
+install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/render FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/meshes/procedural/
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/meshes/procedural FILES_MATCHING PATTERN "*.hpp")

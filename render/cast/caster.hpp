@@ -1,0 +1,61 @@
+#pragma once
+/// Embree ray casting of a World through a SensorModel: coherent 16-ray packets over 4x4
+/// screen tiles, spread over threads by rows of tiles.
+
+#include <memory>
+
+#include <Eigen/Geometry>
+
+#include "render/frame/frame.hpp"
+#include "render/scene/world.hpp"
+
+namespace kinsim {
+
+/// How moving objects reach Embree each frame (`kinsim bench render` compares them).
+enum class CastStrategy {
+  /// One prototype BVH per mesh, instanced per object; a frame only rewrites transforms and
+  /// rebuilds the tiny top-level BVH.
+  kInstanced,
+  /// All triangles in world coordinates in one BVH; moving objects' vertices are rewritten
+  /// and their BVH refitted each frame. One BVH level less per ray.
+  kFlattened,
+};
+
+const char* cast_strategy_name(CastStrategy s);
+
+struct CastOptions {
+  int threads = 0;  ///< 0: all hardware threads
+  CastStrategy strategy = CastStrategy::kInstanced;
+};
+
+class Caster {
+ public:
+  Caster(const World& world, CastOptions options = {});
+  ~Caster();
+  Caster(const Caster&) = delete;
+  Caster& operator=(const Caster&) = delete;
+
+  /// Places every object at its pose at time t (seconds) and commits the Embree scene.
+  void update(double t);
+
+  /// Casts one ray per pixel from the camera and fills the frame's noise-free arrays:
+  /// gt_depth and depth (equal), points, normals, class and instance ids, colours. Surfaces
+  /// nearer than min_range or farther than max_range return no depth but keep their labels.
+  void cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from_camera,
+            Frame& frame) const;
+
+  /// For each i with valid[i], whether the segment from from[i] to to[i] (world frame) is
+  /// blocked by any surface (used for projector shadows). Runs in 16-ray packets.
+  void occluded(const std::vector<Eigen::Vector3f>& from, const std::vector<Eigen::Vector3f>& to,
+                const std::vector<std::uint8_t>& valid, std::vector<std::uint8_t>& blocked) const;
+
+  /// The committed Embree scene (an RTCScene), for benchmarks that trace it directly.
+  void* embree_scene() const;
+  int threads() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kinsim

@@ -1,0 +1,54 @@
+#pragma once
+/// One rendered frame: the contract between the renderer, the writers and the core.
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "render/mesh/triangle_mesh.hpp"
+#include "render/sensor/sensor_model.hpp"
+
+namespace kinsim {
+
+/// Pose of a scene object in the world at the frame's time.
+struct ObjectPose {
+  std::string name;
+  std::uint16_t instance_id = 0;
+  Eigen::Isometry3d world_from_object = Eigen::Isometry3d::Identity();
+  bool moved = false;  ///< pose differs from the previous frame's
+};
+
+/// A plain struct of per-pixel arrays, row-major, index = v * width + u. Invalid pixels (no
+/// return) hold NaN in depth, points and normals and 0 in class/instance ids.
+struct Frame {
+  int index = 0;
+  double time = 0.0;  ///< seconds, index / fps
+  SensorModel sensor;
+  /// Pose of the optical frame (x right, y down, z forward) in the world (z up).
+  Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
+
+  std::vector<float> depth;            ///< m along the optical axis, as the sensor reports it
+  std::vector<float> gt_depth;         ///< m, noise-free ray-cast depth
+  std::vector<Eigen::Vector3f> points; ///< optical frame, consistent with depth
+  std::vector<Eigen::Vector3f> normals;///< geometric normal, optical frame, facing the camera
+  std::vector<std::uint16_t> class_id;     ///< 0 = no hit, else index+1 into the class table
+  std::vector<std::uint16_t> instance_id;  ///< 0 = no hit, else object index+1
+  std::vector<Rgb8> rgb;
+  std::vector<std::uint8_t> motion;  ///< ground truth: 1 where a moving surface is or was
+  std::vector<ObjectPose> objects;
+
+  int width() const { return sensor.width; }
+  int height() const { return sensor.height; }
+  std::size_t size() const { return depth.size(); }
+
+  /// Sizes every array for the sensor and marks every pixel invalid.
+  void reset(const SensorModel& s);
+
+  static constexpr float kInvalid = std::numeric_limits<float>::quiet_NaN();
+};
+
+}  // namespace kinsim

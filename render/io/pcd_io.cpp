@@ -1,0 +1,127 @@
+#include "render/io/pcd_io.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "render/io/atomic_file.hpp"
+
+namespace kinsim {
+
+namespace {
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+              "PCD binary data is written in host order, which PCL assumes is little-endian");
+
+/// PCL prints VIEWPOINT through a default std::ostream (precision 6, %g) of float values.
+std::string format_number(float value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", static_cast<double>(value));
+  return text;
+}
+
+std::string viewpoint_line(const Eigen::Isometry3d& viewpoint) {
+  // PCL keeps the viewpoint as float (sensor_origin_, sensor_orientation_).
+  const Eigen::Vector3f t = viewpoint.translation().cast<float>();
+  const Eigen::Quaternionf q = Eigen::Quaterniond(viewpoint.rotation()).cast<float>();
+  return "VIEWPOINT " + format_number(t.x()) + " " + format_number(t.y()) + " " +
+         format_number(t.z()) + " " + format_number(q.w()) + " " + format_number(q.x()) + " " +
+         format_number(q.y()) + " " + format_number(q.z()) + "\n";
+}
+
+/// Header in PCL's exact spelling (PCDWriter::generateHeader) so files are byte-identical.
+/// Every field here is 4 bytes wide with COUNT 1.
+std::string header(const std::string& names, const std::string& types, std::size_t width,
+                   std::size_t height, const Eigen::Isometry3d& viewpoint) {
+  const std::size_t fields = static_cast<std::size_t>(std::count(names.begin(), names.end(), ' '));
+  std::string sizes, counts;
+  for (std::size_t i = 0; i < fields; ++i) {
+    sizes += " 4";
+    counts += " 1";
+  }
+  return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS" + names + "\nSIZE" +
+         sizes + "\nTYPE" + types + "\nCOUNT" + counts + "\nWIDTH " + std::to_string(width) +
+         "\nHEIGHT " + std::to_string(height) + "\n" + viewpoint_line(viewpoint) + "POINTS " +
+         std::to_string(width * height) + "\nDATA binary\n";
+}
+
+/// PCL's rgba word: b, g, r, a in memory, i.e. a << 24 | r << 16 | g << 8 | b, alpha 255
+/// as PCL's point constructors set it.
+inline std::uint32_t pack_rgba(const Rgb8& c) {
+  return 0xff000000u | (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
+}
+
+inline char* put(char* out, const void* value, std::size_t size) {
+  std::memcpy(out, value, size);
+  return out + size;
+}
+
+}  // namespace
+
+void write_frame_pcd(const std::filesystem::path& file, const Frame& frame,
+                     const Eigen::Isometry3d& viewpoint) {
+  const std::size_t width = static_cast<std::size_t>(std::max(frame.width(), 0));
+  const std::size_t height = static_cast<std::size_t>(std::max(frame.height(), 0));
+  const std::size_t n = width * height;
+  if (frame.points.size() != n || frame.rgb.size() != n || frame.instance_id.size() != n)
+    throw std::runtime_error(file.string() + ": frame arrays do not match its " +
+                             std::to_string(width) + "x" + std::to_string(height) + " sensor");
+
+  // PointXYZRGBL registers its colour as uint32 "rgba".
+  std::string bytes = header(" x y z rgba label", " F F F U U", width, height, viewpoint);
+  const std::size_t data_start = bytes.size();
+  constexpr std::size_t kRecord = 20;
+  bytes.resize(data_start + n * kRecord);
+  char* out = bytes.data() + data_start;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t rgba = pack_rgba(frame.rgb[i]);
+    const std::uint32_t label = frame.instance_id[i];
+    out = put(out, frame.points[i].data(), 3 * sizeof(float));
+    out = put(out, &rgba, 4);
+    out = put(out, &label, 4);
+  }
+  write_file_atomic(file, bytes);
+}
+
+void write_points_pcd(const std::filesystem::path& file, const PointSet& points) {
+  const std::size_t n = points.size();
+  const bool has_rgb = !points.colors.empty();
+  const bool has_normals = !points.normals.empty();
+  if ((has_rgb && points.colors.size() != n) || (has_normals && points.normals.size() != n))
+    throw std::runtime_error(file.string() + ": colours or normals do not match the points");
+
+  // The layouts of PointXYZ, PointXYZRGB, PointNormal and PointXYZRGBNormal. Their colour is
+  // float "rgb", which PCL nevertheless declares as TYPE U.
+  std::string names = " x y z", types = " F F F";
+  if (has_rgb) {
+    names += " rgb";
+    types += " U";
+  }
+  if (has_normals) {
+    names += " normal_x normal_y normal_z curvature";
+    types += " F F F F";
+  }
+  std::string bytes = header(names, types, n, 1, Eigen::Isometry3d::Identity());
+  const std::size_t record = 12 + (has_rgb ? 4 : 0) + (has_normals ? 16 : 0);
+  const std::size_t data_start = bytes.size();
+  bytes.resize(data_start + n * record);
+  char* out = bytes.data() + data_start;
+  const float curvature = 0.0f;  // unknown for sampled surfaces; PCL's default
+  for (std::size_t i = 0; i < n; ++i) {
+    out = put(out, points.points[i].data(), 3 * sizeof(float));
+    if (has_rgb) {
+      const std::uint32_t rgba = pack_rgba(points.colors[i]);
+      out = put(out, &rgba, 4);
+    }
+    if (has_normals) {
+      out = put(out, points.normals[i].data(), 3 * sizeof(float));
+      out = put(out, &curvature, 4);
+    }
+  }
+  write_file_atomic(file, bytes);
+}
+
+}  // namespace kinsim

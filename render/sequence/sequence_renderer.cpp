@@ -1,0 +1,72 @@
+#include "render/sequence/sequence_renderer.hpp"
+
+namespace kinsim {
+
+namespace {
+bool same_transform(const Eigen::Affine3d& a, const Eigen::Affine3d& b) {
+  return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff() < 1e-12;
+}
+}  // namespace
+
+SequenceRenderer::SequenceRenderer(SceneSpec spec, RenderOptions options)
+    : spec_(std::move(spec)), options_(options) {
+  world_ = World::build(spec_, &warnings_);
+  caster_ = std::make_unique<Caster>(world_, CastOptions{options_.threads, options_.strategy});
+}
+
+SequenceRenderer::~SequenceRenderer() = default;
+
+std::vector<std::uint8_t> SequenceRenderer::moved_objects(int index) const {
+  std::vector<std::uint8_t> moved(world_.objects().size(), 0);
+  if (index == 0) return moved;
+  const double t0 = spec_.frame_time(index - 1), t1 = spec_.frame_time(index);
+  for (std::size_t o = 0; o < moved.size(); ++o) {
+    const WorldObject& obj = world_.objects()[o];
+    if (!obj.moves()) continue;
+    const auto a = obj.part_transforms(t0), b = obj.part_transforms(t1);
+    for (std::size_t p = 0; p < a.size(); ++p) moved[o] |= !same_transform(a[p], b[p]);
+  }
+  return moved;
+}
+
+const std::vector<std::uint16_t>& SequenceRenderer::instance_ids_of(int index) {
+  if (cached_index_ != index) {
+    const double t = spec_.frame_time(index);
+    Frame f;
+    caster_->update(t);
+    caster_->cast(spec_.sensor, world_.camera_at(t), f);
+    cached_ids_ = std::move(f.instance_id);
+    cached_index_ = index;
+  }
+  return cached_ids_;
+}
+
+Frame SequenceRenderer::render(int index) {
+  const std::vector<std::uint8_t> moved = moved_objects(index);
+  bool any_moved = false;
+  for (auto m : moved) any_moved = any_moved || m;
+  // The motion mask needs where moved objects were one frame earlier.
+  std::vector<std::uint16_t> previous;
+  if (any_moved) previous = instance_ids_of(index - 1);
+
+  const double t = spec_.frame_time(index);
+  Frame frame;
+  caster_->update(t);
+  caster_->cast(spec_.sensor, world_.camera_at(t), frame);
+  frame.index = index;
+  frame.time = t;
+  for (std::size_t o = 0; o < world_.objects().size(); ++o) {
+    const WorldObject& obj = world_.objects()[o];
+    frame.objects.push_back({obj.name, obj.instance_id, obj.pose_at(t), moved[o] != 0});
+  }
+  if (any_moved) {
+    auto was_moving = [&](std::uint16_t id) { return id != 0 && moved[id - 1]; };
+    for (std::size_t i = 0; i < frame.size(); ++i)
+      frame.motion[i] = was_moving(frame.instance_id[i]) || was_moving(previous[i]);
+  }
+  cached_ids_ = frame.instance_id;
+  cached_index_ = index;
+  return frame;
+}
+
+}  // namespace kinsim

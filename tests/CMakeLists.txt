@@ -1,0 +1,30 @@
+# One GoogleTest executable per folder; ctest discovers every test case.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(KINSIM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data/pcl)
+
+function(kinsim_test_folder name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_compile_definitions(${name} PRIVATE
+    KINSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    KINSIM_TEST_DATA_DIR="${KINSIM_TEST_DATA_DIR}"
+    KINSIM_BINARY="$<TARGET_FILE:kinsim>")
+  target_link_libraries(${name} PRIVATE kinsim_warnings GTest::gtest_main ${ARGN})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+# mesh and io tests link only their own stage, so each stage builds and tests alone.
+kinsim_test_folder(kinsim_mesh_tests mesh kinsim_render_mesh)
+kinsim_test_folder(kinsim_io_tests io kinsim_render_io kinsim_render_mesh)
+kinsim_test_folder(kinsim_render_tests render kinsim::render embree)
+kinsim_test_folder(kinsim_harness_tests harness kinsim::render nlohmann_json::nlohmann_json)
+if(TARGET kinsim_harness_tests)
+  add_dependencies(kinsim_harness_tests kinsim)
+endif()
+add_subdirectory(reference)

@@ -1,0 +1,12 @@
+# PCL- and OSMesa-backed reference checks (their own executables).
+
+# Our PCD writer against PCL itself; PCL's headers stay in this one translation unit.
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+add_executable(kinsim_pcd_reference_tests pcd_pcl_test.cpp)
+target_include_directories(kinsim_pcd_reference_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(kinsim_pcd_reference_tests PRIVATE ${PCL_DEFINITIONS}
+  KINSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KINSIM_TEST_DATA_DIR="${KINSIM_TEST_DATA_DIR}")
+target_link_libraries(kinsim_pcd_reference_tests PRIVATE kinsim_render_io kinsim_render_mesh
+  ${PCL_LIBRARIES} GTest::gtest_main kinsim_warnings)
+gtest_discover_tests(kinsim_pcd_reference_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
