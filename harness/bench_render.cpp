@@ -69,11 +69,12 @@ Timing time_strategy(const SceneSpec& spec, CastStrategy strategy, int threads, 
   SequenceRenderer renderer(spec, RenderOptions{threads, strategy});
   std::vector<double> ours, bare;
   std::vector<float> depth;
+  Frame f;
   const int warmup = 3;
   for (int i = 0; i < warmup + frames; ++i) {
     const int index = i % spec.frames;
     Stopwatch sw;
-    Frame f = renderer.render(index);
+    renderer.render(index, f);
     const double ms = sw.millis();
     // The bare loop traces the scene exactly as committed for this frame.
     const double t = spec.frame_time(index);

@@ -35,8 +35,9 @@ SceneSpec SceneOptions::load() const {
     spec.seed = static_cast<std::uint64_t>(*seed);
   }
   if (!noise.empty()) {
-    if (noise == "none") spec.noise.model = NoiseConfig::Model::kNone;
-    else throw UsageError("--noise: unknown noise model '" + noise + "' (expected none)");
+    const auto preset = NoiseConfig::preset(noise);
+    if (!preset) throw UsageError("--noise: unknown noise model '" + noise + "'");
+    spec.noise = *preset;
   }
   return spec;
 }

@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -200,8 +201,8 @@ void* Caster::embree_scene() const { return impl_->top; }
 int Caster::threads() const { return resolve_threads(impl_->options.threads); }
 
 void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from_camera,
-                  Frame& frame) const {
-  frame.reset(sensor);
+                  Frame& frame, const std::vector<Eigen::Vector2f>* jitter) const {
+  frame.resize(sensor);  // every pixel is written below
   frame.world_from_camera = world_from_camera;
   const int W = sensor.width, H = sensor.height;
   const int tiles_x = (W + kTile - 1) / kTile, tiles_y = (H + kTile - 1) / kTile;
@@ -212,6 +213,10 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
   const auto& surfaces = impl_->surfaces;
   const bool instanced = impl_->options.strategy == CastStrategy::kInstanced;
   const float min_range = float(sensor.min_range), max_range = float(sensor.max_range);
+  // Optical ray (rx[u], ry[v], 1) per pixel, from tables: no division in the pixel loop.
+  std::vector<float> rx(W), ry(H);
+  for (int u = 0; u < W; ++u) rx[u] = sensor.ray(float(u), 0.f).x();
+  for (int v = 0; v < H; ++v) ry[v] = sensor.ray(0.f, float(v)).y();
 
   parallel_for(static_cast<std::size_t>(tiles_y), impl_->options.threads, [&](std::size_t ty) {
     RTCIntersectContext context;
@@ -220,12 +225,20 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
     alignas(64) RTCRayHit16 rh;
     alignas(64) int valid[16];
     int px[16], py[16];
+    Eigen::Vector3f rays[16];  // optical-frame ray of each lane, z = 1
     for (int tx = 0; tx < tiles_x; ++tx) {
       for (int k = 0; k < 16; ++k) {
         const int u = tx * kTile + (k & 3), v = int(ty) * kTile + (k >> 2);
         px[k] = u, py[k] = v;
         valid[k] = (u < W && v < H) ? -1 : 0;
-        const Eigen::Vector3f d = R * sensor.ray(float(u), float(v));
+        const int uc = std::min(u, W - 1), vc = std::min(v, H - 1);
+        Eigen::Vector3f ray(rx[uc], ry[vc], 1.f);
+        if (jitter) {
+          const Eigen::Vector2f& j = (*jitter)[std::size_t(vc) * W + uc];
+          ray.x() += float(j.x() / sensor.fx), ray.y() += float(j.y() / sensor.fy);
+        }
+        rays[k] = ray;
+        const Eigen::Vector3f d = R * ray;
         rh.ray.org_x[k] = origin.x(), rh.ray.org_y[k] = origin.y(), rh.ray.org_z[k] = origin.z();
         rh.ray.dir_x[k] = d.x(), rh.ray.dir_y[k] = d.y(), rh.ray.dir_z[k] = d.z();
         rh.ray.tnear[k] = 0.0f;
@@ -239,22 +252,33 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
       }
       rtcIntersect16(valid, scene, &context, &rh);
       for (int k = 0; k < 16; ++k) {
-        if (!valid[k] || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+        if (!valid[k]) continue;
+        const std::size_t i = std::size_t(py[k]) * W + px[k];
+        if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+          frame.gt_depth[i] = frame.depth[i] = Frame::kInvalid;
+          frame.points[i] = frame.normals[i] = Eigen::Vector3f::Constant(Frame::kInvalid);
+          frame.class_id[i] = frame.instance_id[i] = 0;
+          frame.rgb[i] = Rgb8{0, 0, 0};
+          continue;
+        }
         const unsigned sid = instanced ? rh.hit.instID[0][k] : rh.hit.geomID[k];
         const Surface& s = surfaces[sid];
-        const std::size_t i = std::size_t(py[k]) * W + px[k];
-        const float t = rh.ray.tfar[k];  // = depth, since the optical ray has z = 1
-        const Eigen::Vector3f ray = sensor.ray(float(px[k]), float(py[k]));
-        Eigen::Vector3f n(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
-        n = Rt * (instanced ? Eigen::Vector3f(s.normal_to_world * n) : n);
-        n.normalize();
-        if (n.dot(ray) > 0) n = -n;  // surfaces are two-sided: face the camera
         frame.class_id[i] = s.object->class_id;
         frame.instance_id[i] = s.object->instance_id;
         frame.rgb[i] = s.object->color ? *s.object->color
                        : s.sphere ? s.part->mesh.base_color
-                           : s.part->mesh.color_at(rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k]);
-        if (t < min_range || t > max_range) continue;
+                                  : s.part->mesh.color_at(rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k]);
+        const float t = rh.ray.tfar[k];  // = depth, since the optical ray has z = 1
+        if (t < min_range || t > max_range) {
+          frame.gt_depth[i] = frame.depth[i] = Frame::kInvalid;
+          frame.points[i] = frame.normals[i] = Eigen::Vector3f::Constant(Frame::kInvalid);
+          continue;
+        }
+        const Eigen::Vector3f& ray = rays[k];
+        Eigen::Vector3f n(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
+        n = Rt * (instanced ? Eigen::Vector3f(s.normal_to_world * n) : n);
+        n *= 1.0f / std::sqrt(n.squaredNorm());
+        if (n.dot(ray) > 0) n = -n;  // surfaces are two-sided: face the camera
         frame.gt_depth[i] = frame.depth[i] = t;
         frame.points[i] = ray * t;
         frame.normals[i] = n;

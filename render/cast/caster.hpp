@@ -41,8 +41,11 @@ class Caster {
   /// Casts one ray per pixel from the camera and fills the frame's noise-free arrays:
   /// gt_depth and depth (equal), points, normals, class and instance ids, colours. Surfaces
   /// nearer than min_range or farther than max_range return no depth but keep their labels.
-  void cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from_camera,
-            Frame& frame) const;
+  /// With `jitter` (one (du, dv) per pixel, in pixels), pixel (u, v) samples the scene along
+  /// the ray through (u + du, v + dv) instead: the lateral noise of a structured-light sensor.
+  /// Depth stays the z of the hit; points are the hit in the optical frame.
+  void cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from_camera, Frame& frame,
+            const std::vector<Eigen::Vector2f>* jitter = nullptr) const;
 
   /// For each i with valid[i], whether the segment from from[i] to to[i] (world frame) is
   /// blocked by any surface (used for projector shadows). Runs in 16-ray packets.

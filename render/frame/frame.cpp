@@ -17,4 +17,18 @@ void Frame::reset(const SensorModel& s) {
   objects.clear();
 }
 
+void Frame::resize(const SensorModel& s) {
+  sensor = s;
+  const std::size_t n = static_cast<std::size_t>(s.pixel_count());
+  depth.resize(n);
+  gt_depth.resize(n);
+  points.resize(n);
+  normals.resize(n);
+  class_id.resize(n);
+  instance_id.resize(n);
+  rgb.resize(n);
+  motion.resize(n);
+  objects.clear();
+}
+
 }  // namespace kinsim

@@ -47,6 +47,9 @@ struct Frame {
 
   /// Sizes every array for the sensor and marks every pixel invalid.
   void reset(const SensorModel& s);
+  /// Sizes every array for the sensor, keeping storage (and stale values) when the size is
+  /// unchanged: for producers that overwrite every pixel, like the caster.
+  void resize(const SensorModel& s);
 
   static constexpr float kInvalid = std::numeric_limits<float>::quiet_NaN();
 };

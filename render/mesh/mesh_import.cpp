@@ -4,6 +4,8 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <csetjmp>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -15,19 +17,25 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <tiny_gltf.h>
+#include <png.h>
 #include <assimp/Importer.hpp>
+#include <nlohmann/json.hpp>
+#ifdef KINSIM_HAVE_JPEG
+#include <jpeglib.h>
+#endif
 
 namespace kinsim {
 namespace {
 
 namespace fs = std::filesystem;
+using json = nlohmann::json;
+using Bytes = std::vector<unsigned char>;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint32_t kBadIndex = std::numeric_limits<std::uint32_t>::max();
 
 // ---------------------------------------------------------------------------------------------
-// Errors, warnings, colours
+// Errors, warnings, colours, files
 
 /// Library messages span lines; MeshError promises one.
 std::string one_line(const std::string& text) {
@@ -77,50 +85,97 @@ Rgb8 linear_rgb8(const Eigen::Vector3d& c) {
           unit_to_byte(linear_to_srgb(c.z()))};
 }
 
-std::vector<unsigned char> read_bytes(const fs::path& file) {
+std::optional<Bytes> read_bytes(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (!in) return std::nullopt;
+  return Bytes(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // ---------------------------------------------------------------------------------------------
-// Textures
+// Images
 
-/// Decoded pixels (1-4 channels, 8 or 16 bits) to RGB8; grey is replicated, alpha dropped.
-std::shared_ptr<Texture> texture_from_pixels(int width, int height, int channels, int bits,
-                                             const unsigned char* data, std::size_t size) {
-  const int bytes = bits / 8;
-  if (width <= 0 || height <= 0 || channels < 1 || channels > 4 || (bytes != 1 && bytes != 2)) {
+std::shared_ptr<Texture> decode_png(const Bytes& bytes, std::string* err) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) {
+    *err = image.message;
     return nullptr;
   }
-  const std::size_t texels = static_cast<std::size_t>(width) * height;
-  if (size < texels * channels * bytes) return nullptr;
+  // RGBA then dropping alpha keeps the stored colour; reading RGB would composite onto black.
+  image.format = PNG_FORMAT_RGBA;
+  std::vector<std::uint8_t> rgba(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, rgba.data(), 0, nullptr)) {
+    *err = image.message;
+    png_image_free(&image);
+    return nullptr;
+  }
   auto tex = std::make_shared<Texture>();
-  tex->width = width;
-  tex->height = height;
-  tex->rgb.resize(texels * 3);
-  // 16-bit samples are little-endian as stb_image returns them; keep the high byte.
-  auto sample = [&](std::size_t i, int c) { return data[(i * channels + c) * bytes + bytes - 1]; };
-  for (std::size_t i = 0; i < texels; ++i) {
-    for (int c = 0; c < 3; ++c) tex->rgb[i * 3 + c] = sample(i, channels < 3 ? 0 : c);
+  tex->width = static_cast<int>(image.width);
+  tex->height = static_cast<int>(image.height);
+  tex->rgb.resize(rgba.size() / 4 * 3);
+  for (std::size_t i = 0, n = rgba.size() / 4; i < n; ++i) {
+    std::copy_n(&rgba[4 * i], 3, &tex->rgb[3 * i]);
   }
   return tex;
 }
 
-/// PNG, JPEG, BMP, TGA ... through the stb_image decoder tinygltf carries.
-std::shared_ptr<Texture> decode_image(const unsigned char* bytes, std::size_t size,
-                                      std::string* err) {
-  if (size == 0 || size > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    *err = "empty or oversized image";
+#ifdef KINSIM_HAVE_JPEG
+/// libjpeg reports fatal errors through a callback that must not return.
+struct JpegError {
+  jpeg_error_mgr mgr;
+  std::jmp_buf jump;
+  char message[JMSG_LENGTH_MAX];
+};
+
+void jpeg_fail(j_common_ptr info) {
+  auto* e = reinterpret_cast<JpegError*>(info->err);
+  info->err->format_message(info, e->message);
+  std::longjmp(e->jump, 1);
+}
+
+std::shared_ptr<Texture> decode_jpeg(const Bytes& bytes, std::string* err) {
+  jpeg_decompress_struct info{};
+  JpegError jerr{};
+  info.err = jpeg_std_error(&jerr.mgr);
+  jerr.mgr.error_exit = jpeg_fail;
+  auto tex = std::make_shared<Texture>();  // allocated before setjmp: nothing leaks on longjmp
+  if (setjmp(jerr.jump)) {
+    *err = jerr.message;
+    jpeg_destroy_decompress(&info);
     return nullptr;
   }
-  tinygltf::Image image;
-  std::string warn_text;
-  if (!tinygltf::LoadImageData(&image, 0, err, &warn_text, 0, 0, bytes, static_cast<int>(size),
-                               nullptr)) {
-    return nullptr;
+  jpeg_create_decompress(&info);
+  jpeg_mem_src(&info, bytes.data(), static_cast<unsigned long>(bytes.size()));
+  jpeg_read_header(&info, TRUE);
+  info.out_color_space = JCS_RGB;
+  jpeg_start_decompress(&info);
+  tex->width = static_cast<int>(info.output_width);
+  tex->height = static_cast<int>(info.output_height);
+  tex->rgb.resize(static_cast<std::size_t>(tex->width) * tex->height * 3);
+  while (info.output_scanline < info.output_height) {
+    JSAMPROW row = &tex->rgb[static_cast<std::size_t>(info.output_scanline) * tex->width * 3];
+    jpeg_read_scanlines(&info, &row, 1);
   }
-  return texture_from_pixels(image.width, image.height, image.component, image.bits,
-                             image.image.data(), image.image.size());
+  jpeg_finish_decompress(&info);
+  jpeg_destroy_decompress(&info);
+  return tex;
+}
+#endif
+
+/// PNG always; JPEG when built with libjpeg (KINSIM_HAVE_JPEG). Anything else is reported.
+std::shared_ptr<Texture> decode_image(const Bytes& bytes, std::string* err) {
+  static const unsigned char kPng[] = {0x89, 'P', 'N', 'G'};
+  if (bytes.size() >= 4 && std::equal(kPng, kPng + 4, bytes.begin())) return decode_png(bytes, err);
+  if (bytes.size() >= 2 && bytes[0] == 0xFF && bytes[1] == 0xD8) {
+#ifdef KINSIM_HAVE_JPEG
+    return decode_jpeg(bytes, err);
+#else
+    *err = "JPEG decoding not built in";
+    return nullptr;
+#endif
+  }
+  *err = "unsupported image format (PNG or JPEG expected)";
+  return nullptr;
 }
 
 /// Multiplies an sRGB texture by a linear colour factor (glTF's baseColorFactor).
@@ -137,7 +192,108 @@ std::shared_ptr<Texture> tinted(const Texture& src, const Eigen::Vector3d& facto
 }
 
 // ---------------------------------------------------------------------------------------------
-// glTF through tinygltf
+// glTF 2.0 containers: .gltf JSON or .glb, buffers from data URIs, files or the GLB chunk
+
+std::uint32_t le32(const Bytes& b, std::size_t at) {
+  return static_cast<std::uint32_t>(b[at]) | static_cast<std::uint32_t>(b[at + 1]) << 8 |
+         static_cast<std::uint32_t>(b[at + 2]) << 16 | static_cast<std::uint32_t>(b[at + 3]) << 24;
+}
+
+std::optional<Bytes> base64_decode(const std::string& in, std::size_t from) {
+  auto value = [](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    if (c == '+' || c == '-') return 62;
+    if (c == '/' || c == '_') return 63;
+    return -1;
+  };
+  Bytes out;
+  out.reserve((in.size() - from) / 4 * 3);
+  unsigned acc = 0;
+  int bits = 0;
+  for (std::size_t i = from; i < in.size() && in[i] != '='; ++i) {
+    const int v = value(in[i]);
+    if (v < 0) return std::nullopt;
+    acc = (acc << 6) | static_cast<unsigned>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out.push_back(static_cast<unsigned char>((acc >> bits) & 0xFF));
+    }
+  }
+  return out;
+}
+
+std::string percent_decode(const std::string& in) {
+  std::string out;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (in[i] == '%' && i + 2 < in.size() && std::isxdigit(static_cast<unsigned char>(in[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(in[i + 2]))) {
+      out += static_cast<char>(std::stoi(in.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += in[i];
+    }
+  }
+  return out;
+}
+
+/// A parsed glTF file: its JSON and, for .glb, the binary chunk.
+struct GltfSource {
+  json doc;
+  std::optional<Bytes> bin;
+};
+
+json parse_json(const fs::path& file, const char* begin, const char* end) {
+  try {
+    return json::parse(begin, end);
+  } catch (const json::exception& e) {
+    fail(file, std::string("invalid JSON: ") + e.what());
+  }
+}
+
+GltfSource parse_glb(const fs::path& file, const Bytes& b) {
+  if (b.size() < 12) fail(file, "truncated binary glTF (no complete header)");
+  if (le32(b, 0) != 0x46546C67u) fail(file, "not a binary glTF (bad magic)");
+  if (le32(b, 4) != 2)
+    fail(file, "binary glTF version " + std::to_string(le32(b, 4)) + " unsupported");
+  const std::size_t total = le32(b, 8);
+  if (total > b.size()) {
+    fail(file, "truncated binary glTF: header declares " + std::to_string(total) +
+                   " bytes, file holds " + std::to_string(b.size()));
+  }
+  GltfSource out;
+  std::size_t at = 12;
+  bool have_json = false;
+  while (at + 8 <= total) {
+    const std::size_t length = le32(b, at);
+    const std::uint32_t type = le32(b, at + 4);
+    if (length > total - at - 8) fail(file, "truncated binary glTF chunk");
+    const char* data = reinterpret_cast<const char*>(b.data() + at + 8);
+    if (!have_json) {
+      if (type != 0x4E4F534Au) fail(file, "binary glTF does not start with a JSON chunk");
+      out.doc = parse_json(file, data, data + length);
+      have_json = true;
+    } else if (type == 0x004E4942u && !out.bin) {
+      out.bin = Bytes(data, data + length);
+    }
+    at += 8 + length;
+  }
+  if (!have_json) fail(file, "binary glTF without a JSON chunk");
+  return out;
+}
+
+GltfSource parse_gltf_file(const fs::path& file) {
+  const std::optional<Bytes> bytes = read_bytes(file);
+  if (!bytes) fail(file, "cannot be read");
+  if (lower(file.extension().string()) == ".glb") return parse_glb(file, *bytes);
+  const char* text = reinterpret_cast<const char*>(bytes->data());
+  return {parse_json(file, text, text + bytes->size()), std::nullopt};
+}
+
+// ---------------------------------------------------------------------------------------------
+// glTF 2.0 document to Model
 
 /// One accessor read into doubles (normalized integers mapped to [0, 1] or [-1, 1]).
 struct AccessorData {
@@ -146,35 +302,54 @@ struct AccessorData {
   std::size_t count() const { return components > 0 ? values.size() / components : 0; }
 };
 
+int component_size(int type) {
+  switch (type) {
+    case 5120:  // BYTE
+    case 5121:  // UNSIGNED_BYTE
+      return 1;
+    case 5122:  // SHORT
+    case 5123:  // UNSIGNED_SHORT
+      return 2;
+    case 5125:  // UNSIGNED_INT
+    case 5126:  // FLOAT
+      return 4;
+    default:
+      return 0;
+  }
+}
+
+int type_components(const std::string& type) {
+  static const std::map<std::string, int> kTypes = {
+      {"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4}, {"MAT2", 4}, {"MAT3", 9}, {"MAT4", 16}};
+  const auto it = kTypes.find(type);
+  return it == kTypes.end() ? 0 : it->second;
+}
+
 double read_component(const unsigned char* p, int type, bool normalized) {
   auto load = [p](auto v) {
     std::memcpy(&v, p, sizeof(v));
     return v;
   };
   switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+    case 5126:
       return load(float{});
-    case TINYGLTF_COMPONENT_TYPE_DOUBLE:
-      return load(double{});
-    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+    case 5120: {
       const double v = load(std::int8_t{});
       return normalized ? std::max(v / 127.0, -1.0) : v;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+    case 5121: {
       const double v = load(std::uint8_t{});
       return normalized ? v / 255.0 : v;
     }
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+    case 5122: {
       const double v = load(std::int16_t{});
       return normalized ? std::max(v / 32767.0, -1.0) : v;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+    case 5123: {
       const double v = load(std::uint16_t{});
       return normalized ? v / 65535.0 : v;
     }
-    case TINYGLTF_COMPONENT_TYPE_INT:
-      return load(std::int32_t{});
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+    case 5125: {
       const double v = load(std::uint32_t{});
       return normalized ? v / 4294967295.0 : v;
     }
@@ -183,12 +358,15 @@ double read_component(const unsigned char* p, int type, bool normalized) {
   }
 }
 
-/// Reads glTF data for one file, checking every index and byte range, since a malformed file
-/// must end in MeshError rather than an out-of-bounds read.
+/// Reads a glTF document into a Model, checking every index, type and byte range: a malformed
+/// file ends in MeshError, never in an out-of-bounds read.
 class GltfReader {
  public:
-  GltfReader(const tinygltf::Model& gltf, const fs::path& file, std::vector<std::string>* warnings)
-      : gltf_(gltf), file_(file), warnings_(warnings) {}
+  GltfReader(GltfSource source, const fs::path& file, std::vector<std::string>* warnings)
+      : doc_(std::move(source.doc)),
+        bin_(std::move(source.bin)),
+        file_(file),
+        warnings_(warnings) {}
 
   Model read();
 
@@ -198,57 +376,210 @@ class GltfReader {
     std::shared_ptr<const Texture> texture;
     int tex_coord = 0;
   };
+  struct Span {
+    const unsigned char* data;
+    std::size_t size;
+    std::size_t stride;
+  };
 
-  AccessorData accessor(int index) const;
-  void read_view(int view_index, std::size_t offset, std::size_t count, int components, int type,
+  // JSON access with type checks.
+  const json& item(const char* array, int index) const;
+  static const json* member(const json& obj, const char* key);
+  long integer(const json& obj, const char* key, long fallback) const;
+  std::size_t size_value(const json& obj, const char* key, std::size_t fallback) const;
+  std::string text(const json& obj, const char* key, const std::string& fallback) const;
+  std::vector<double> numbers(const json& obj, const char* key, std::size_t n) const;
+
+  void check_document() const;
+  void load_buffers();
+  std::optional<Bytes> load_uri(const std::string& uri, std::string* err) const;
+  Span view(long index) const;
+  void read_view(long view_index, std::size_t offset, std::size_t count, int components, int type,
                  bool normalized, double* out) const;
-  std::vector<int> root_nodes() const;
+  AccessorData accessor(long index) const;
+
+  std::vector<long> root_nodes() const;
   void read_nodes(Model& model);
-  ModelNode node_transform(const tinygltf::Node& node) const;
+  ModelNode node_transform(const json& node) const;
   void read_parts(Model& model);
-  const std::vector<TriangleMesh>& mesh(int index);
-  std::optional<TriangleMesh> primitive(const tinygltf::Primitive& prim, const std::string& where);
-  std::vector<std::uint32_t> triangle_indices(const tinygltf::Primitive& prim, std::size_t n,
+  const std::vector<TriangleMesh>& mesh(long index);
+  std::optional<TriangleMesh> primitive(const json& prim, const std::string& where);
+  std::vector<std::uint32_t> triangle_indices(const json& prim, std::size_t n,
                                               const std::string& where) const;
-  Material material(int index);
-  std::shared_ptr<const Texture> texture(int index, const Eigen::Vector3d& factor);
+  void add_attributes(const json& prim, const Material& mat, TriangleMesh& mesh,
+                      const std::string& where) const;
+  Material material(long index);
+  std::shared_ptr<const Texture> texture(long index, const Eigen::Vector3d& factor);
+  std::shared_ptr<const Texture> image(long index);
   void read_animations(Model& model);
-  void read_channel(const tinygltf::Animation& anim, const tinygltf::AnimationChannel& ch,
-                    Model& model);
-  void check_extensions() const;
+  void read_channel(const json& anim, const json& channel, Model& model);
+
   void warn(const std::string& what) const { kinsim::warn(warnings_, file_, what); }
   [[noreturn]] void fail(const std::string& cause) const { kinsim::fail(file_, cause); }
 
-  const tinygltf::Model& gltf_;
+  json doc_;
+  std::optional<Bytes> bin_;
   const fs::path& file_;
   std::vector<std::string>* warnings_;
+  std::vector<Bytes> buffers_;
   std::vector<int> node_map_;  ///< glTF node -> Model::nodes index, -1 outside the scene
-  std::map<int, std::vector<TriangleMesh>> meshes_;
-  std::map<std::pair<int, std::array<double, 3>>, std::shared_ptr<const Texture>> textures_;
+  std::map<long, std::vector<TriangleMesh>> meshes_;
+  std::map<long, std::shared_ptr<const Texture>> images_;
+  std::map<std::pair<long, std::array<double, 3>>, std::shared_ptr<const Texture>> textures_;
   bool cubic_warned_ = false;
+  bool skinned_ = false;
 };
 
-void GltfReader::read_view(int view_index, std::size_t offset, std::size_t count, int components,
+const json* GltfReader::member(const json& obj, const char* key) {
+  if (!obj.is_object()) return nullptr;
+  const auto it = obj.find(key);
+  return it == obj.end() ? nullptr : &*it;
+}
+
+const json& GltfReader::item(const char* array, int index) const {
+  const json* a = member(doc_, array);
+  if (!a || !a->is_array() || index < 0 || static_cast<std::size_t>(index) >= a->size()) {
+    fail(std::string(array) + "[" + std::to_string(index) + "] does not exist");
+  }
+  const json& out = (*a)[static_cast<std::size_t>(index)];
+  if (!out.is_object()) fail(std::string(array) + "[" + std::to_string(index) + "] is no object");
+  return out;
+}
+
+long GltfReader::integer(const json& obj, const char* key, long fallback) const {
+  const json* v = member(obj, key);
+  if (!v) return fallback;
+  if (!v->is_number_integer()) fail(std::string("'") + key + "' is not an integer");
+  const auto x = v->get<std::int64_t>();
+  if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max()) {
+    fail(std::string("'") + key + "' is out of range");
+  }
+  return static_cast<long>(x);
+}
+
+std::size_t GltfReader::size_value(const json& obj, const char* key, std::size_t fallback) const {
+  const json* v = member(obj, key);
+  if (!v) return fallback;
+  if (!v->is_number_unsigned()) fail(std::string("'") + key + "' is not a non-negative integer");
+  return v->get<std::size_t>();
+}
+
+std::string GltfReader::text(const json& obj, const char* key, const std::string& fallback) const {
+  const json* v = member(obj, key);
+  if (!v) return fallback;
+  if (!v->is_string()) fail(std::string("'") + key + "' is not a string");
+  return v->get<std::string>();
+}
+
+std::vector<double> GltfReader::numbers(const json& obj, const char* key, std::size_t n) const {
+  const json* v = member(obj, key);
+  if (!v) return {};
+  if (!v->is_array() || v->size() != n) {
+    fail(std::string("'") + key + "' is not an array of " + std::to_string(n) + " numbers");
+  }
+  std::vector<double> out;
+  for (const json& x : *v) {
+    if (!x.is_number()) fail(std::string("'") + key + "' holds a non-number");
+    out.push_back(x.get<double>());
+  }
+  return out;
+}
+
+void GltfReader::check_document() const {
+  if (!doc_.is_object()) fail("glTF JSON is not an object");
+  const json* asset = member(doc_, "asset");
+  if (!asset) fail("no 'asset' (not a glTF file)");
+  const std::string version = text(*asset, "version", "");
+  if (version.empty() || version[0] != '2') {
+    fail("glTF version '" + version + "' unsupported (2.0 expected)");
+  }
+  if (const json* req = member(doc_, "extensionsRequired"); req && req->is_array()) {
+    for (const json& e : *req) {
+      const std::string ext = e.is_string() ? e.get<std::string>() : "?";
+      if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression" ||
+          ext == "KHR_texture_basisu" || ext == "EXT_texture_webp") {
+        fail("requires unsupported extension " + ext);
+      }
+      if (ext != "KHR_mesh_quantization") warn("required extension " + ext + " ignored");
+    }
+  }
+}
+
+std::optional<Bytes> GltfReader::load_uri(const std::string& uri, std::string* err) const {
+  if (uri.rfind("data:", 0) == 0) {
+    const std::size_t comma = uri.find(',');
+    if (comma == std::string::npos || uri.rfind(";base64", comma) == std::string::npos) {
+      *err = "data URI is not base64";
+      return std::nullopt;
+    }
+    std::optional<Bytes> b = base64_decode(uri, comma + 1);
+    if (!b) *err = "invalid base64 data";
+    return b;
+  }
+  const fs::path path = file_.parent_path() / percent_decode(uri);
+  std::error_code ec;
+  std::optional<Bytes> b;
+  if (fs::is_regular_file(path, ec)) b = read_bytes(path);
+  if (!b) *err = "file not found: " + uri;
+  return b;
+}
+
+void GltfReader::load_buffers() {
+  const json* list = member(doc_, "buffers");
+  if (!list) return;
+  if (!list->is_array()) fail("'buffers' is not an array");
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const json& b = item("buffers", static_cast<int>(i));
+    const std::string what = "buffer " + std::to_string(i);
+    const std::size_t length = size_value(b, "byteLength", 0);
+    Bytes data;
+    if (member(b, "uri")) {
+      std::string err;
+      std::optional<Bytes> loaded = load_uri(text(b, "uri", ""), &err);
+      if (!loaded) fail(what + ": " + err);
+      data = std::move(*loaded);
+    } else if (i == 0 && bin_) {
+      data = std::move(*bin_);  // the GLB binary chunk
+      bin_.reset();
+    } else {
+      fail(what + " has no data");
+    }
+    if (data.size() < length) {
+      fail(what + " holds " + std::to_string(data.size()) + " bytes, fewer than its byteLength " +
+           std::to_string(length) + " (truncated?)");
+    }
+    buffers_.push_back(std::move(data));
+  }
+}
+
+GltfReader::Span GltfReader::view(long index) const {
+  const json& v = item("bufferViews", static_cast<int>(index));
+  const long buffer = integer(v, "buffer", -1);
+  if (buffer < 0 || static_cast<std::size_t>(buffer) >= buffers_.size()) {
+    fail("bufferView " + std::to_string(index) + " names a missing buffer");
+  }
+  const Bytes& data = buffers_[static_cast<std::size_t>(buffer)];
+  const std::size_t offset = size_value(v, "byteOffset", 0);
+  const std::size_t length = size_value(v, "byteLength", 0);
+  if (offset > data.size() || length > data.size() - offset) {
+    fail("bufferView " + std::to_string(index) + " overruns its buffer");
+  }
+  return {data.data() + offset, length, size_value(v, "byteStride", 0)};
+}
+
+void GltfReader::read_view(long view_index, std::size_t offset, std::size_t count, int components,
                            int type, bool normalized, double* out) const {
-  if (view_index < 0 || static_cast<std::size_t>(view_index) >= gltf_.bufferViews.size()) {
-    fail("bufferView " + std::to_string(view_index) + " does not exist");
-  }
-  const tinygltf::BufferView& view = gltf_.bufferViews[view_index];
-  if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= gltf_.buffers.size()) {
-    fail("bufferView " + std::to_string(view_index) + " names a missing buffer");
-  }
-  const std::vector<unsigned char>& data = gltf_.buffers[view.buffer].data;
-  const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(type));
-  if (size <= 0) fail("unsupported component type " + std::to_string(type));
+  const int size = component_size(type);
+  if (size == 0) fail("unsupported component type " + std::to_string(type));
+  const Span s = view(view_index);
   const std::size_t element = static_cast<std::size_t>(size) * components;
-  const std::size_t stride = view.byteStride ? view.byteStride : element;
-  const std::size_t end = view.byteOffset + view.byteLength;
+  const std::size_t stride = s.stride ? s.stride : element;
+  if (stride < element) fail("bufferView " + std::to_string(view_index) + " stride too small");
   if (count == 0) return;
-  const bool fits = end <= data.size() && end >= view.byteOffset && offset <= view.byteLength &&
-                    element <= end - view.byteOffset - offset &&
-                    (count - 1) <= (end - view.byteOffset - offset - element) / stride;
-  if (!fits) fail("bufferView " + std::to_string(view_index) + " overruns its buffer");
-  const unsigned char* base = data.data() + view.byteOffset + offset;
+  const bool fits = offset <= s.size && element <= s.size - offset &&
+                    count - 1 <= (s.size - offset - element) / stride;
+  if (!fits) fail("accessor data overruns bufferView " + std::to_string(view_index));
+  const unsigned char* base = s.data + offset;
   for (std::size_t i = 0; i < count; ++i) {
     for (int c = 0; c < components; ++c) {
       out[i * components + c] = read_component(base + i * stride + c * size, type, normalized);
@@ -256,74 +587,82 @@ void GltfReader::read_view(int view_index, std::size_t offset, std::size_t count
   }
 }
 
-AccessorData GltfReader::accessor(int index) const {
-  if (index < 0 || static_cast<std::size_t>(index) >= gltf_.accessors.size()) {
-    fail("accessor " + std::to_string(index) + " does not exist");
-  }
-  const tinygltf::Accessor& acc = gltf_.accessors[index];
+AccessorData GltfReader::accessor(long index) const {
+  const json& a = item("accessors", static_cast<int>(index));
+  const std::string name = "accessor " + std::to_string(index);
   AccessorData out;
-  out.components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(acc.type));
-  if (out.components <= 0) fail("accessor " + std::to_string(index) + " has an unknown type");
-  // The size check keeps a hostile count from allocating before the range check rejects it.
-  if (acc.count > (std::size_t{1} << 32)) fail("accessor " + std::to_string(index) + " too big");
-  out.values.assign(acc.count * out.components, 0.0);
-  if (acc.bufferView >= 0) {
-    read_view(acc.bufferView, acc.byteOffset, acc.count, out.components, acc.componentType,
-              acc.normalized, out.values.data());
+  out.components = type_components(text(a, "type", ""));
+  if (out.components == 0) fail(name + " has an unknown type");
+  const int type = static_cast<int>(integer(a, "componentType", 0));
+  const bool normalized = member(a, "normalized") && (*member(a, "normalized")) == true;
+  const std::size_t count = size_value(a, "count", 0);
+  // A hostile count must not allocate before the range check can reject it.
+  if (count > (std::size_t{1} << 28)) fail(name + " is implausibly large");
+  out.values.assign(count * out.components, 0.0);
+  if (member(a, "bufferView")) {
+    read_view(integer(a, "bufferView", -1), size_value(a, "byteOffset", 0), count, out.components,
+              type, normalized, out.values.data());
   }
-  if (acc.sparse.isSparse && acc.sparse.count > 0) {
-    const std::size_t n = static_cast<std::size_t>(acc.sparse.count);
-    std::vector<double> idx(n);
-    std::vector<double> val(n * out.components);
-    read_view(acc.sparse.indices.bufferView, acc.sparse.indices.byteOffset, n, 1,
-              acc.sparse.indices.componentType, false, idx.data());
-    read_view(acc.sparse.values.bufferView, acc.sparse.values.byteOffset, n, out.components,
-              acc.componentType, acc.normalized, val.data());
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!(idx[i] >= 0.0 && idx[i] < static_cast<double>(acc.count))) {
-        fail("accessor " + std::to_string(index) + " has a sparse index out of range");
-      }
-      std::copy_n(val.begin() + i * out.components, out.components,
-                  out.values.begin() + static_cast<std::size_t>(idx[i]) * out.components);
+  const json* sparse = member(a, "sparse");
+  if (!sparse) return out;
+  const std::size_t n = size_value(*sparse, "count", 0);
+  if (n > count) fail(name + " has more sparse values than elements");
+  const json* idx = member(*sparse, "indices");
+  const json* val = member(*sparse, "values");
+  if (!idx || !val) fail(name + " has incomplete sparse data");
+  std::vector<double> where(n);
+  std::vector<double> values(n * out.components);
+  read_view(integer(*idx, "bufferView", -1), size_value(*idx, "byteOffset", 0), n, 1,
+            static_cast<int>(integer(*idx, "componentType", 0)), false, where.data());
+  read_view(integer(*val, "bufferView", -1), size_value(*val, "byteOffset", 0), n, out.components,
+            type, normalized, values.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(where[i] >= 0.0 && where[i] < static_cast<double>(count))) {
+      fail(name + " has a sparse index out of range");
     }
+    std::copy_n(values.begin() + i * out.components, out.components,
+                out.values.begin() + static_cast<std::size_t>(where[i]) * out.components);
   }
   return out;
 }
 
-void GltfReader::check_extensions() const {
-  for (const std::string& ext : gltf_.extensionsRequired) {
-    if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression") {
-      fail("requires unsupported extension " + ext);
+std::vector<long> GltfReader::root_nodes() const {
+  std::vector<long> roots;
+  const json* scenes = member(doc_, "scenes");
+  if (scenes && scenes->is_array() && !scenes->empty()) {
+    const long scene = integer(doc_, "scene", 0);
+    const json& s = item("scenes", static_cast<int>(scene));
+    if (const json* nodes = member(s, "nodes")) {
+      if (!nodes->is_array()) fail("scene 'nodes' is not an array");
+      for (const json& n : *nodes) roots.push_back(n.is_number_integer() ? n.get<long>() : -1);
     }
+    return roots;
   }
-}
-
-std::vector<int> GltfReader::root_nodes() const {
-  int scene = gltf_.defaultScene;
-  if (scene < 0 || static_cast<std::size_t>(scene) >= gltf_.scenes.size()) {
-    scene = gltf_.scenes.empty() ? -1 : 0;
-  }
-  if (scene >= 0) return gltf_.scenes[scene].nodes;
   // No scene at all: show every node that is nobody's child.
   warn("no scene defined; using every root node");
-  std::vector<bool> is_child(gltf_.nodes.size(), false);
-  for (const tinygltf::Node& n : gltf_.nodes) {
-    for (int c : n.children) {
-      if (c >= 0 && static_cast<std::size_t>(c) < is_child.size()) is_child[c] = true;
+  const json* nodes = member(doc_, "nodes");
+  const std::size_t count = nodes && nodes->is_array() ? nodes->size() : 0;
+  std::vector<bool> is_child(count, false);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (const json* ch = member((*nodes)[i], "children"); ch && ch->is_array()) {
+      for (const json& c : *ch) {
+        if (c.is_number_unsigned() && c.get<std::size_t>() < count)
+          is_child[c.get<std::size_t>()] = true;
+      }
     }
   }
-  std::vector<int> roots;
-  for (std::size_t i = 0; i < gltf_.nodes.size(); ++i) {
-    if (!is_child[i]) roots.push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!is_child[i]) roots.push_back(static_cast<long>(i));
   }
   return roots;
 }
 
-ModelNode GltfReader::node_transform(const tinygltf::Node& node) const {
+ModelNode GltfReader::node_transform(const json& node) const {
   ModelNode out;
-  if (node.matrix.size() == 16) {
+  const std::vector<double> matrix = numbers(node, "matrix", 16);
+  if (!matrix.empty()) {
     Eigen::Matrix4d m;
-    for (int i = 0; i < 16; ++i) m(i % 4, i / 4) = node.matrix[i];  // column-major
+    for (int i = 0; i < 16; ++i) m(i % 4, i / 4) = matrix[i];  // column-major
     const Eigen::Matrix3d l = m.topLeftCorner<3, 3>();
     Eigen::Vector3d s(l.col(0).norm(), l.col(1).norm(), l.col(2).norm());
     if (l.determinant() < 0.0) s.x() = -s.x();
@@ -338,54 +677,51 @@ ModelNode GltfReader::node_transform(const tinygltf::Node& node) const {
     }
     return out;
   }
-  if (node.translation.size() == 3) {
-    out.translation = {node.translation[0], node.translation[1], node.translation[2]};
+  if (const auto t = numbers(node, "translation", 3); !t.empty())
+    out.translation = {t[0], t[1], t[2]};
+  if (const auto r = numbers(node, "rotation", 4); !r.empty()) {
+    out.rotation = Eigen::Quaterniond(r[3], r[0], r[1], r[2]).normalized();  // glTF: x, y, z, w
   }
-  if (node.rotation.size() == 4) {
-    out.rotation =
-        Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2])
-            .normalized();
-  }
-  if (node.scale.size() == 3) out.scale = {node.scale[0], node.scale[1], node.scale[2]};
+  if (const auto s = numbers(node, "scale", 3); !s.empty()) out.scale = {s[0], s[1], s[2]};
   return out;
 }
 
 void GltfReader::read_nodes(Model& model) {
-  node_map_.assign(gltf_.nodes.size(), -1);
+  const json* nodes = member(doc_, "nodes");
+  node_map_.assign(nodes && nodes->is_array() ? nodes->size() : 0, -1);
   // Depth-first with an explicit stack (no recursion limit) stores parents before children.
-  std::vector<std::pair<int, int>> stack;  // (glTF node, parent in Model::nodes)
-  const std::vector<int> roots = root_nodes();
+  std::vector<std::pair<long, int>> stack;  // (glTF node, parent in Model::nodes)
+  const std::vector<long> roots = root_nodes();
   for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.emplace_back(*it, -1);
   while (!stack.empty()) {
     const auto [index, parent] = stack.back();
     stack.pop_back();
-    if (index < 0 || static_cast<std::size_t>(index) >= gltf_.nodes.size()) {
-      fail("node " + std::to_string(index) + " does not exist");
-    }
+    const json& node = item("nodes", static_cast<int>(index));
     if (node_map_[index] >= 0) {
       fail("node " + std::to_string(index) + " is reached twice (cyclic or shared hierarchy)");
     }
-    const tinygltf::Node& node = gltf_.nodes[index];
     ModelNode out = node_transform(node);
     out.parent = parent;
     node_map_[index] = static_cast<int>(model.nodes.size());
     model.nodes.push_back(out);
-    for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) {
-      stack.emplace_back(*c, node_map_[index]);
+    const json* children = member(node, "children");
+    if (!children) continue;
+    if (!children->is_array()) fail("node " + std::to_string(index) + ": 'children' not an array");
+    for (auto c = children->rbegin(); c != children->rend(); ++c) {
+      stack.emplace_back(c->is_number_integer() ? c->get<long>() : -1, node_map_[index]);
     }
   }
 }
 
-std::vector<std::uint32_t> GltfReader::triangle_indices(const tinygltf::Primitive& prim,
-                                                        std::size_t n,
+std::vector<std::uint32_t> GltfReader::triangle_indices(const json& prim, std::size_t n,
                                                         const std::string& where) const {
   std::vector<std::uint32_t> idx;
-  if (prim.indices < 0) {
+  if (!member(prim, "indices")) {
     idx.resize(n);
     for (std::size_t i = 0; i < n; ++i) idx[i] = static_cast<std::uint32_t>(i);
     return idx;
   }
-  const AccessorData a = accessor(prim.indices);
+  const AccessorData a = accessor(integer(prim, "indices", -1));
   if (a.components != 1) fail(where + ": indices are not scalars");
   idx.reserve(a.values.size());
   for (double v : a.values) {
@@ -395,98 +731,71 @@ std::vector<std::uint32_t> GltfReader::triangle_indices(const tinygltf::Primitiv
   return idx;
 }
 
-std::shared_ptr<const Texture> GltfReader::texture(int index, const Eigen::Vector3d& factor) {
-  if (index < 0 || static_cast<std::size_t>(index) >= gltf_.textures.size()) return nullptr;
-  const int source = gltf_.textures[index].source;
-  if (source < 0 || static_cast<std::size_t>(source) >= gltf_.images.size()) {
-    warn("texture " + std::to_string(index) + " has no image; using the base colour");
+std::shared_ptr<const Texture> GltfReader::image(long index) {
+  if (auto it = images_.find(index); it != images_.end()) return it->second;
+  const json& img = item("images", static_cast<int>(index));
+  const std::string what = "image " + std::to_string(index);
+  std::optional<Bytes> bytes;
+  std::string err;
+  if (member(img, "uri")) {
+    bytes = load_uri(text(img, "uri", ""), &err);
+  } else {
+    const Span v = view(integer(img, "bufferView", -1));
+    bytes = Bytes(v.data, v.data + v.size);
+  }
+  // A missing or undecodable image costs the texture, not the geometry.
+  std::shared_ptr<const Texture> tex = bytes ? decode_image(*bytes, &err) : nullptr;
+  if (!tex) warn(what + ": " + err + "; using the base colour");
+  return images_[index] = tex;
+}
+
+std::shared_ptr<const Texture> GltfReader::texture(long index, const Eigen::Vector3d& factor) {
+  const long source = integer(item("textures", static_cast<int>(index)), "source", -1);
+  if (source < 0) {
+    warn("texture " + std::to_string(index) + " has no supported image; using the base colour");
     return nullptr;
   }
   const auto key =
       std::make_pair(source, std::array<double, 3>{factor.x(), factor.y(), factor.z()});
   if (auto it = textures_.find(key); it != textures_.end()) return it->second;
-  const tinygltf::Image& img = gltf_.images[source];
-  std::shared_ptr<Texture> tex = texture_from_pixels(img.width, img.height, img.component, img.bits,
-                                                     img.image.data(), img.image.size());
-  if (!tex) {
-    warn("image " + std::to_string(source) + " could not be decoded; using the base colour");
-  } else if (factor != Eigen::Vector3d::Ones()) {
-    tex = tinted(*tex, factor);
-  }
-  textures_[key] = tex;
-  return tex;
+  std::shared_ptr<const Texture> tex = image(source);
+  if (tex && factor != Eigen::Vector3d::Ones()) tex = tinted(*tex, factor);
+  return textures_[key] = tex;
 }
 
-GltfReader::Material GltfReader::material(int index) {
+GltfReader::Material GltfReader::material(long index) {
   Material out;
-  if (index < 0 || static_cast<std::size_t>(index) >= gltf_.materials.size()) return out;
-  const tinygltf::PbrMetallicRoughness& pbr = gltf_.materials[index].pbrMetallicRoughness;
-  if (pbr.baseColorFactor.size() >= 3) {
-    out.factor = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]};
+  if (index < 0) return out;
+  const json* pbr = member(item("materials", static_cast<int>(index)), "pbrMetallicRoughness");
+  if (!pbr) return out;
+  if (const auto f = numbers(*pbr, "baseColorFactor", 4); !f.empty())
+    out.factor = {f[0], f[1], f[2]};
+  if (const json* info = member(*pbr, "baseColorTexture")) {
+    out.texture = texture(integer(*info, "index", -1), out.factor);
+    out.tex_coord = static_cast<int>(std::max(0L, integer(*info, "texCoord", 0)));
   }
-  out.texture = texture(pbr.baseColorTexture.index, out.factor);
-  out.tex_coord = std::max(0, pbr.baseColorTexture.texCoord);
   return out;
 }
 
-std::optional<TriangleMesh> GltfReader::primitive(const tinygltf::Primitive& prim,
-                                                  const std::string& where) {
-  const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-  if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-      mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-    warn(where + ": primitive mode " + std::to_string(mode) + " (points or lines) skipped");
-    return std::nullopt;
-  }
-  const auto pos = prim.attributes.find("POSITION");
-  if (pos == prim.attributes.end()) {
-    warn(where + ": no POSITION attribute; skipped");
-    return std::nullopt;
-  }
-  const AccessorData p = accessor(pos->second);
-  if (p.components != 3) fail(where + ": POSITION is not a vec3");
-  const std::size_t n = p.count();
-  TriangleMesh mesh;
-  mesh.vertices.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    mesh.vertices.emplace_back(static_cast<float>(p.values[3 * i]),
-                               static_cast<float>(p.values[3 * i + 1]),
-                               static_cast<float>(p.values[3 * i + 2]));
-  }
-  const std::vector<std::uint32_t> idx = triangle_indices(prim, n, where);
-  // Strip and fan orders as the glTF specification lists them.
-  if (mode == TINYGLTF_MODE_TRIANGLES) {
-    for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
-      mesh.triangles.push_back({idx[i], idx[i + 1], idx[i + 2]});
-    }
-  } else {
-    for (std::size_t i = 0; i + 2 < idx.size(); ++i) {
-      if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
-        mesh.triangles.push_back({idx[i + 1], idx[i + 2], idx[0]});
-      } else if (i % 2 == 0) {
-        mesh.triangles.push_back({idx[i], idx[i + 1], idx[i + 2]});
-      } else {
-        mesh.triangles.push_back({idx[i], idx[i + 2], idx[i + 1]});
-      }
-    }
-  }
-  const Material mat = material(prim.material);
-  mesh.base_color = linear_rgb8(mat.factor);
-  const auto uv = prim.attributes.find("TEXCOORD_" + std::to_string(mat.tex_coord));
-  if (uv != prim.attributes.end()) {
-    const AccessorData t = accessor(uv->second);
+void GltfReader::add_attributes(const json& prim, const Material& mat, TriangleMesh& mesh,
+                                const std::string& where) const {
+  const json& attributes = *member(prim, "attributes");
+  const std::size_t n = mesh.vertices.size();
+  const std::string uv_name = "TEXCOORD_" + std::to_string(mat.tex_coord);
+  if (member(attributes, uv_name.c_str())) {
+    const AccessorData t = accessor(integer(attributes, uv_name.c_str(), -1));
     if (t.components == 2 && t.count() == n) {
       for (std::size_t i = 0; i < n; ++i) {
         mesh.uvs.emplace_back(static_cast<float>(t.values[2 * i]),
                               static_cast<float>(t.values[2 * i + 1]));
       }
+      mesh.texture = mat.texture;
     } else {
       warn(where + ": texture coordinates do not match the vertices; ignored");
     }
   }
-  if (!mesh.uvs.empty()) mesh.texture = mat.texture;
-  const auto col = prim.attributes.find("COLOR_0");
-  if (col != prim.attributes.end()) {
-    const AccessorData c = accessor(col->second);
+  if (member(attributes, "COLOR_0")) {
+    const AccessorData c = accessor(integer(attributes, "COLOR_0", -1));
     if ((c.components == 3 || c.components == 4) && c.count() == n) {
       for (std::size_t i = 0; i < n; ++i) {
         const double* v = &c.values[i * c.components];
@@ -497,74 +806,116 @@ std::optional<TriangleMesh> GltfReader::primitive(const tinygltf::Primitive& pri
       warn(where + ": COLOR_0 does not match the vertices; ignored");
     }
   }
-  if (!prim.targets.empty()) warn(where + ": morph targets ignored");
+}
+
+std::optional<TriangleMesh> GltfReader::primitive(const json& prim, const std::string& where) {
+  constexpr long kTriangles = 4, kStrip = 5, kFan = 6;
+  const long mode = integer(prim, "mode", kTriangles);
+  if (mode != kTriangles && mode != kStrip && mode != kFan) {
+    warn(where + ": primitive mode " + std::to_string(mode) + " (points or lines) skipped");
+    return std::nullopt;
+  }
+  const json* attributes = member(prim, "attributes");
+  if (!attributes || !member(*attributes, "POSITION")) {
+    warn(where + ": no POSITION attribute; skipped");
+    return std::nullopt;
+  }
+  const AccessorData p = accessor(integer(*attributes, "POSITION", -1));
+  if (p.components != 3) fail(where + ": POSITION is not a vec3");
+  TriangleMesh mesh;
+  const std::size_t n = p.count();
+  for (std::size_t i = 0; i < n; ++i) {
+    mesh.vertices.emplace_back(static_cast<float>(p.values[3 * i]),
+                               static_cast<float>(p.values[3 * i + 1]),
+                               static_cast<float>(p.values[3 * i + 2]));
+  }
+  const std::vector<std::uint32_t> idx = triangle_indices(prim, n, where);
+  // Strip and fan orders as the glTF specification lists them.
+  for (std::size_t i = 0; i + 2 < idx.size(); i += (mode == kTriangles ? 3 : 1)) {
+    if (mode == kFan) {
+      mesh.triangles.push_back({idx[i + 1], idx[i + 2], idx[0]});
+    } else if (mode == kStrip && i % 2 == 1) {
+      mesh.triangles.push_back({idx[i], idx[i + 2], idx[i + 1]});
+    } else {
+      mesh.triangles.push_back({idx[i], idx[i + 1], idx[i + 2]});
+    }
+  }
+  const Material mat = material(integer(prim, "material", -1));
+  mesh.base_color = linear_rgb8(mat.factor);
+  add_attributes(prim, mat, mesh, where);
+  if (member(prim, "targets")) warn(where + ": morph targets ignored");
   return mesh;
 }
 
-const std::vector<TriangleMesh>& GltfReader::mesh(int index) {
+const std::vector<TriangleMesh>& GltfReader::mesh(long index) {
   if (auto it = meshes_.find(index); it != meshes_.end()) return it->second;
-  if (index < 0 || static_cast<std::size_t>(index) >= gltf_.meshes.size()) {
-    fail("mesh " + std::to_string(index) + " does not exist");
-  }
+  const json* prims = member(item("meshes", static_cast<int>(index)), "primitives");
+  if (!prims || !prims->is_array()) fail("mesh " + std::to_string(index) + " has no primitives");
   std::vector<TriangleMesh> out;
-  const tinygltf::Mesh& m = gltf_.meshes[index];
-  for (std::size_t p = 0; p < m.primitives.size(); ++p) {
+  for (std::size_t p = 0; p < prims->size(); ++p) {
     const std::string where = "mesh " + std::to_string(index) + " primitive " + std::to_string(p);
-    if (auto mesh = primitive(m.primitives[p], where)) out.push_back(std::move(*mesh));
+    if (auto mesh = primitive((*prims)[p], where)) out.push_back(std::move(*mesh));
   }
   return meshes_[index] = std::move(out);
 }
 
 void GltfReader::read_parts(Model& model) {
-  for (std::size_t g = 0; g < gltf_.nodes.size(); ++g) {
-    const int node = node_map_[g];
-    if (node < 0 || gltf_.nodes[g].mesh < 0) continue;
-    for (const TriangleMesh& m : mesh(gltf_.nodes[g].mesh)) {
+  for (std::size_t g = 0; g < node_map_.size(); ++g) {
+    if (node_map_[g] < 0) continue;
+    const json& node = item("nodes", static_cast<int>(g));
+    if (member(node, "skin")) skinned_ = true;
+    if (!member(node, "mesh")) continue;
+    for (const TriangleMesh& m : mesh(integer(node, "mesh", -1))) {
       ModelPart part;
       part.mesh = m;
-      part.node = node;
+      part.node = node_map_[g];
       model.parts.push_back(std::move(part));
     }
   }
-  if (!gltf_.skins.empty()) warn("skins ignored; skinned meshes stay in their bind pose");
+  if (skinned_) warn("skins ignored; skinned meshes stay in their bind pose");
 }
 
-void GltfReader::read_channel(const tinygltf::Animation& anim, const tinygltf::AnimationChannel& ch,
-                              Model& model) {
-  const std::string where = "animation '" + anim.name + "'";
-  if (ch.target_node < 0 || static_cast<std::size_t>(ch.target_node) >= node_map_.size() ||
-      node_map_[ch.target_node] < 0) {
+void GltfReader::read_channel(const json& anim, const json& ch, Model& model) {
+  const std::string where = "animation '" + text(anim, "name", "") + "'";
+  const json* target = member(ch, "target");
+  if (!target) fail(where + ": channel without target");
+  const long node = integer(*target, "node", -1);
+  if (node < 0 || static_cast<std::size_t>(node) >= node_map_.size() || node_map_[node] < 0) {
     return;  // a node outside the shown scene
   }
-  if (ch.target_path == "weights") {
+  const std::string path = text(*target, "path", "");
+  if (path == "weights") {
     warn(where + ": morph weight channel ignored");
     return;
   }
-  const int width = ch.target_path == "rotation" ? 4 : 3;
-  if (ch.target_path != "translation" && ch.target_path != "rotation" &&
-      ch.target_path != "scale") {
-    warn(where + ": unknown channel path '" + ch.target_path + "' ignored");
+  if (path != "translation" && path != "rotation" && path != "scale") {
+    warn(where + ": unknown channel path '" + path + "' ignored");
     return;
   }
-  if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= anim.samplers.size()) {
+  const long sampler = integer(ch, "sampler", -1);
+  const json* samplers = member(anim, "samplers");
+  if (!samplers || !samplers->is_array() || sampler < 0 ||
+      static_cast<std::size_t>(sampler) >= samplers->size()) {
     fail(where + ": channel names a missing sampler");
   }
-  const tinygltf::AnimationSampler& s = anim.samplers[ch.sampler];
-  const AccessorData in = accessor(s.input);
-  const AccessorData outd = accessor(s.output);
-  const bool cubic = s.interpolation == "CUBICSPLINE";
+  const json& s = (*samplers)[static_cast<std::size_t>(sampler)];
+  const std::string interpolation = text(s, "interpolation", "LINEAR");
+  const AccessorData in = accessor(integer(s, "input", -1));
+  const AccessorData values = accessor(integer(s, "output", -1));
+  const bool cubic = interpolation == "CUBICSPLINE";
   if (cubic && !cubic_warned_) {
     warn(where + ": CUBICSPLINE keys interpolated linearly");
     cubic_warned_ = true;
   }
-  if (in.components != 1 || outd.components != width) {
+  const int width = path == "rotation" ? 4 : 3;
+  if (in.components != 1 || values.components != width) {
     warn(where + ": channel with unexpected accessor types ignored");
     return;
   }
   // Cubic-spline outputs hold (in-tangent, value, out-tangent) per key; keep the value.
   const std::size_t stride = cubic ? 3 : 1;
-  const std::size_t keys = std::min(in.count(), outd.count() / stride);
-  if (keys != in.count() || keys * stride != outd.count()) {
+  const std::size_t keys = std::min(in.count(), values.count() / stride);
+  if (keys != in.count() || keys * stride != values.count()) {
     warn(where + ": key times and values differ in number; extra keys ignored");
   }
   const std::vector<double> times(in.values.begin(), in.values.begin() + keys);
@@ -572,39 +923,43 @@ void GltfReader::read_channel(const tinygltf::Animation& anim, const tinygltf::A
     warn(where + ": channel without increasing key times ignored");
     return;
   }
-  NodeAnimation& a = model.nodes[node_map_[ch.target_node]].animation;
-  const auto interp = s.interpolation == "STEP" ? NodeAnimation::Interpolation::kStep
-                                                : NodeAnimation::Interpolation::kLinear;
-  auto value = [&](std::size_t k) { return &outd.values[(k * stride + (cubic ? 1 : 0)) * width]; };
-  std::vector<double>* dst_times = ch.target_path == "translation" ? &a.translation_times
-                                   : ch.target_path == "rotation"  ? &a.rotation_times
-                                                                   : &a.scale_times;
-  if (!dst_times->empty()) {
-    warn(where + ": node already has a " + ch.target_path + " channel; keeping the first");
+  NodeAnimation& a = model.nodes[node_map_[node]].animation;
+  std::vector<double>& dst_times = path == "translation" ? a.translation_times
+                                   : path == "rotation"  ? a.rotation_times
+                                                         : a.scale_times;
+  if (!dst_times.empty()) {
+    warn(where + ": node already has a " + path + " channel; keeping the first");
     return;
   }
-  *dst_times = times;
+  dst_times = times;
+  const auto interp = interpolation == "STEP" ? NodeAnimation::Interpolation::kStep
+                                              : NodeAnimation::Interpolation::kLinear;
   for (std::size_t k = 0; k < keys; ++k) {
-    const double* v = value(k);
-    if (ch.target_path == "rotation") {
+    const double* v = &values.values[(k * stride + (cubic ? 1 : 0)) * width];
+    if (path == "rotation") {
       a.rotations.push_back(Eigen::Quaterniond(v[3], v[0], v[1], v[2]).normalized());
     } else {
-      (ch.target_path == "translation" ? a.translations : a.scales).emplace_back(v[0], v[1], v[2]);
+      (path == "translation" ? a.translations : a.scales).emplace_back(v[0], v[1], v[2]);
     }
   }
-  if (ch.target_path == "translation") a.translation_interp = interp;
-  if (ch.target_path == "rotation") a.rotation_interp = interp;
-  if (ch.target_path == "scale") a.scale_interp = interp;
+  (path == "translation" ? a.translation_interp
+   : path == "rotation"  ? a.rotation_interp
+                         : a.scale_interp) = interp;
 }
 
 void GltfReader::read_animations(Model& model) {
-  for (const tinygltf::Animation& anim : gltf_.animations) {
-    for (const tinygltf::AnimationChannel& ch : anim.channels) read_channel(anim, ch, model);
+  const json* anims = member(doc_, "animations");
+  if (!anims || !anims->is_array()) return;
+  for (const json& anim : *anims) {
+    const json* channels = member(anim, "channels");
+    if (!channels || !channels->is_array()) continue;
+    for (const json& ch : *channels) read_channel(anim, ch, model);
   }
 }
 
 Model GltfReader::read() {
-  check_extensions();
+  check_document();
+  load_buffers();
   Model model;
   model.source = file_.string();
   // glTF is y-up; +90 deg about x takes (x, y, z) to (x, -z, y), i.e. +y to +z.
@@ -616,16 +971,7 @@ Model GltfReader::read() {
 }
 
 Model import_gltf(const fs::path& file, std::vector<std::string>* warnings) {
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model gltf;
-  std::string err;
-  std::string warn_text;
-  const bool binary = lower(file.extension().string()) == ".glb";
-  const bool ok = binary ? loader.LoadBinaryFromFile(&gltf, &err, &warn_text, file.string())
-                         : loader.LoadASCIIFromFile(&gltf, &err, &warn_text, file.string());
-  if (!ok) fail(file, err.empty() ? "not a valid glTF file" : err);
-  if (!warn_text.empty()) warn(warnings, file, warn_text);
-  return GltfReader(gltf, file, warnings).read();
+  return GltfReader(parse_gltf_file(file), file, warnings).read();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -685,8 +1031,8 @@ class AssimpTextures {
     for (const fs::path& p : {dir / rel, dir / fs::path(rel).filename(), fs::path(rel)}) {
       std::error_code ec;
       if (!fs::is_regular_file(p, ec)) continue;
-      const std::vector<unsigned char> bytes = read_bytes(p);
-      return decode_image(bytes.data(), bytes.size(), err);
+      const std::optional<Bytes> bytes = read_bytes(p);
+      if (bytes) return decode_image(*bytes, err);
     }
     *err = "file not found";
     return nullptr;
@@ -694,7 +1040,8 @@ class AssimpTextures {
 
   static std::shared_ptr<const Texture> embedded(const aiTexture& t, std::string* err) {
     if (t.mHeight == 0) {  // compressed (PNG, JPEG ...) of mWidth bytes
-      return decode_image(reinterpret_cast<const unsigned char*>(t.pcData), t.mWidth, err);
+      const auto* data = reinterpret_cast<const unsigned char*>(t.pcData);
+      return decode_image(Bytes(data, data + t.mWidth), err);
     }
     auto tex = std::make_shared<Texture>();
     tex->width = static_cast<int>(t.mWidth);
@@ -779,6 +1126,8 @@ Model import_assimp(const fs::path& file, std::vector<std::string>* warnings) {
   }
   return model;
 }
+
+// ---------------------------------------------------------------------------------------------
 
 void check_readable(const fs::path& file) {
   std::error_code ec;

@@ -203,10 +203,9 @@ class SceneParser {
 
   NoiseConfig noise(const YAML::Node& node) {
     const std::string model = in_.string(node, "noise");
-    NoiseConfig cfg;
-    if (model == "none") cfg.model = NoiseConfig::Model::kNone;
-    else in_.fail(node, "unknown noise model '" + model + "' (expected none)");
-    return cfg;
+    const auto preset = NoiseConfig::preset(model);
+    if (!preset) in_.fail(node, "unknown noise model '" + model + "'");
+    return *preset;
   }
 
   /// {position, rotation_deg} for objects; cameras may also use look_at and up.

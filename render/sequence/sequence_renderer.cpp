@@ -1,5 +1,7 @@
 #include "render/sequence/sequence_renderer.hpp"
 
+#include <algorithm>
+
 namespace kinsim {
 
 namespace {
@@ -9,7 +11,7 @@ bool same_transform(const Eigen::Affine3d& a, const Eigen::Affine3d& b) {
 }  // namespace
 
 SequenceRenderer::SequenceRenderer(SceneSpec spec, RenderOptions options)
-    : spec_(std::move(spec)), options_(options) {
+    : spec_(std::move(spec)), options_(options), noise_(spec_.noise) {
   world_ = World::build(spec_, &warnings_);
   caster_ = std::make_unique<Caster>(world_, CastOptions{options_.threads, options_.strategy});
 }
@@ -42,6 +44,12 @@ const std::vector<std::uint16_t>& SequenceRenderer::instance_ids_of(int index) {
 }
 
 Frame SequenceRenderer::render(int index) {
+  Frame frame;
+  render(index, frame);
+  return frame;
+}
+
+void SequenceRenderer::render(int index, Frame& frame) {
   const std::vector<std::uint8_t> moved = moved_objects(index);
   bool any_moved = false;
   for (auto m : moved) any_moved = any_moved || m;
@@ -50,15 +58,16 @@ Frame SequenceRenderer::render(int index) {
   if (any_moved) previous = instance_ids_of(index - 1);
 
   const double t = spec_.frame_time(index);
-  Frame frame;
   caster_->update(t);
   caster_->cast(spec_.sensor, world_.camera_at(t), frame);
   frame.index = index;
   frame.time = t;
+  if (spec_.noise.enabled()) noise_.apply(frame, *caster_, spec_.seed);
   for (std::size_t o = 0; o < world_.objects().size(); ++o) {
     const WorldObject& obj = world_.objects()[o];
     frame.objects.push_back({obj.name, obj.instance_id, obj.pose_at(t), moved[o] != 0});
   }
+  std::fill(frame.motion.begin(), frame.motion.end(), 0);
   if (any_moved) {
     auto was_moving = [&](std::uint16_t id) { return id != 0 && moved[id - 1]; };
     for (std::size_t i = 0; i < frame.size(); ++i)
@@ -66,7 +75,6 @@ Frame SequenceRenderer::render(int index) {
   }
   cached_ids_ = frame.instance_id;
   cached_index_ = index;
-  return frame;
 }
 
 }  // namespace kinsim

@@ -8,6 +8,7 @@
 
 #include "render/cast/caster.hpp"
 #include "render/frame/frame.hpp"
+#include "render/noise/noise_model.hpp"
 #include "render/scene/scene_spec.hpp"
 #include "render/scene/world.hpp"
 
@@ -32,6 +33,8 @@ class SequenceRenderer {
   /// Renders frame `index` (0-based). Output depends only on the scene, the seed and the
   /// index: frames can be rendered in any order, on any number of threads.
   Frame render(int index);
+  /// The same into `frame`, reusing its storage (no allocation per frame in a loop).
+  void render(int index, Frame& frame);
 
  private:
   /// Object indices (0-based) whose surfaces moved between frame index-1 and index.
@@ -43,6 +46,7 @@ class SequenceRenderer {
   std::vector<std::string> warnings_;
   World world_;
   std::unique_ptr<Caster> caster_;
+  NoiseModel noise_;
   int cached_index_ = -1;  ///< frame whose instance ids are cached
   std::vector<std::uint16_t> cached_ids_;
 };

@@ -472,7 +472,7 @@ TEST(MeshImport, ObjVertexColours) {
   }
 }
 
-TEST(MeshImport, ObjWithJpegTextures) {
+TEST(MeshImport, ObjWithJpegTexturesLoadsThemOrSaysWhy) {
   REQUIRE_TEST_MODELS();
   std::set<std::pair<int, int>> jpeg_sizes;
   for (const auto& e : fs::directory_iterator(kModels / "OBJ")) {
@@ -480,14 +480,42 @@ TEST(MeshImport, ObjWithJpegTextures) {
   }
   std::vector<std::string> warnings;
   const Model m = import_model(kModels / "OBJ/spider.obj", &warnings);
-  int textured = 0;
+  EXPECT_GT(m.triangle_count(), 1000u);
+  // JPEG decoding is optional (libjpeg): each textured part either has the image's size or
+  // a warning names the texture it could not use.
   for (const ModelPart& p : m.parts) {
-    if (!p.mesh.texture) continue;
-    ++textured;
-    EXPECT_EQ(jpeg_sizes.count({p.mesh.texture->width, p.mesh.texture->height}), 1u);
-    EXPECT_EQ(p.mesh.uvs.size(), p.mesh.vertices.size());
+    if (p.mesh.uvs.empty()) continue;
+    if (p.mesh.texture) {
+      EXPECT_EQ(jpeg_sizes.count({p.mesh.texture->width, p.mesh.texture->height}), 1u);
+    } else {
+      EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+        return w.find("spider.obj: texture '") == 0 && w.find(".jpg'") != std::string::npos;
+      }));
+    }
   }
-  EXPECT_GT(textured, 0);
+}
+
+TEST(MeshImport, ObjWithPngTextureFlipsVToTheTopRow) {
+  const fs::path dir = scratch_dir();
+  fs::copy_file(fs::path(KINSIM_SOURCE_DIR) / "meshes/assets/textured_crate.png",
+                dir / "crate.png");
+  write_file(dir / "quad.mtl", "newmtl wood\nKd 0.5 0.5 0.5\nmap_Kd crate.png\n");
+  // OBJ's v runs up from the image's bottom row. Vertex 1 samples texel (20, 15) of the
+  // crate image (a seam) counted from the top: vt = (20.5 / 32, 1 - 15.5 / 32).
+  write_file(dir / "quad.obj",
+             "mtllib quad.mtl\nusemtl wood\n"
+             "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+             "vt 0.640625 0.515625\nvt 0.640625 0.515625\nvt 0.640625 0.515625\n"
+             "f 1/1 2/2 3/3\n");
+  std::vector<std::string> warnings;
+  const Model m = import_model(dir / "quad.obj", &warnings);
+  ASSERT_EQ(m.parts.size(), 1u);
+  const TriangleMesh& mesh = m.parts[0].mesh;
+  ASSERT_TRUE(mesh.texture) << (warnings.empty() ? "" : warnings[0]);
+  EXPECT_EQ(mesh.texture->width, 32);
+  EXPECT_EQ(mesh.color_at(0, 0.0f, 0.0f), (Rgb8{140, 100, 58}));  // row 15, not row 16
+  EXPECT_EQ(mesh.base_color, (Rgb8{128, 128, 128}));              // Kd 0.5
+  fs::remove_all(dir);
 }
 
 TEST(MeshImport, PlyAndStlGeometry) {
@@ -524,9 +552,14 @@ TEST(MeshImport, DeclaredYUpFormatsAreTurnedZUp) {
     EXPECT_GT(m.triangle_count(), 0u);
     EXPECT_TRUE((m.root * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitZ()));
   }
-  const Model duck = import_model(kModels / "Collada/duck.dae");
-  ASSERT_TRUE(duck.parts.at(0).mesh.texture);  // duckCM.tga
-  EXPECT_GT(duck.parts[0].mesh.texture->width, 0);
+  // The duck's texture is a TGA, which is not decoded: it keeps its material colour.
+  std::vector<std::string> warnings;
+  const Model duck = import_model(kModels / "Collada/duck.dae", &warnings);
+  EXPECT_FALSE(duck.parts.at(0).mesh.uvs.empty());
+  EXPECT_FALSE(duck.parts[0].mesh.texture);
+  EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return w.find("duckCM.tga") != std::string::npos;
+  }));
 }
 
 }  // namespace

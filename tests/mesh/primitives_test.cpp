@@ -67,7 +67,9 @@ TEST(Primitives, SegmentsForRadiusMeetTheChordTolerance) {
   for (double r : {0.05, 0.1, 0.3, 1.0, 2.5}) {
     const int n = primitives::segments_for_radius(r);
     EXPECT_LE(sagitta(r, n), primitives::kChordTolerance) << r;
-    if (n > 12) EXPECT_GT(sagitta(r, n - 1), primitives::kChordTolerance) << r;  // minimal
+    if (n > 12) {
+      EXPECT_GT(sagitta(r, n - 1), primitives::kChordTolerance) << r;  // minimal
+    }
   }
   EXPECT_EQ(primitives::segments_for_radius(1e-4), 12);
   EXPECT_EQ(primitives::segments_for_radius(0.0), 12);

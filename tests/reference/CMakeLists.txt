@@ -10,3 +10,15 @@ target_link_libraries(kinsim_pcd_reference_tests PRIVATE kinsim_render_io kinsim
   ${PCL_LIBRARIES} GTest::gtest_main kinsim_warnings)
 gtest_discover_tests(kinsim_pcd_reference_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The Embree caster against OpenGL rasterization (OSMesa, software); libOSMesa carries the GL
+# entry points itself.
+if(TARGET PkgConfig::OSMESA)
+  add_executable(kinsim_osmesa_reference_tests osmesa_depth_test.cpp osmesa_rasterizer.cpp)
+  target_compile_definitions(kinsim_osmesa_reference_tests PRIVATE
+    KINSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(kinsim_osmesa_reference_tests PRIVATE kinsim::render PkgConfig::OSMESA
+    GTest::gtest_main kinsim_warnings)
+  gtest_discover_tests(kinsim_osmesa_reference_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
