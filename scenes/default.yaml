@@ -6,7 +6,7 @@ sensor: kinect-vga
 seed: 7
 frames: 30
 fps: 30
-noise: none
+noise: kinect
 camera:
   pose: {position: [0, 0, 1.0], look_at: [3, 0, 0.5], up: [0, 0, 1]}
 objects:

@@ -28,3 +28,9 @@ if(TARGET kinsim_harness_tests)
   add_dependencies(kinsim_harness_tests kinsim)
 endif()
 add_subdirectory(reference)
+
+# The installed CMake package, used by a separate project (examples/).
+add_test(NAME installed_package_builds_examples
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check_installed_package.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(installed_package_builds_examples PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

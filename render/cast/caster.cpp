@@ -39,7 +39,11 @@ struct Surface {
   const WorldObject* object = nullptr;
   const ModelPart* part = nullptr;
   std::size_t part_index = 0;
-  Eigen::Matrix3f normal_to_world = Eigen::Matrix3f::Identity();  // inverse transpose
+  /// Mesh-frame normals to world normals (the inverse transpose), divided by the scale when
+  /// that is uniform so unit normals stay unit.
+  Eigen::Matrix3f normal_to_world = Eigen::Matrix3f::Identity();
+  bool similarity = true;  ///< uniform scale: face normals need no renormalization
+  std::shared_ptr<const std::vector<Eigen::Vector3f>> face_normals;  ///< unit, mesh frame
   RTCGeometry geometry = nullptr;  // the instance (instanced) or the mesh (flattened)
   bool sphere = false;
 };
@@ -100,6 +104,21 @@ struct Caster::Impl {
     return g;
   }
 
+  /// Unit normal of every triangle, shared by all objects that use the same part.
+  std::shared_ptr<const std::vector<Eigen::Vector3f>> face_normals_of(const ModelPart& part) {
+    for (const Surface& known : surfaces)
+      if (known.part == &part && known.face_normals) return known.face_normals;
+    const TriangleMesh& m = part.mesh;
+    auto normals = std::make_shared<std::vector<Eigen::Vector3f>>(m.triangles.size());
+    for (std::size_t i = 0; i < m.triangles.size(); ++i) {
+      const Eigen::Vector3d a = m.vertices[m.triangles[i][0]].cast<double>();
+      const Eigen::Vector3d b = m.vertices[m.triangles[i][1]].cast<double>();
+      const Eigen::Vector3d c = m.vertices[m.triangles[i][2]].cast<double>();
+      (*normals)[i] = (b - a).cross(c - a).normalized().cast<float>();
+    }
+    return normals;
+  }
+
   static void write_vertices(const TriangleMesh& m, const Eigen::Affine3d& to_world, float* v) {
     const Eigen::Affine3f a = to_world.cast<float>();
     for (std::size_t i = 0; i < m.vertices.size(); ++i) {
@@ -151,6 +170,7 @@ struct Caster::Impl {
         } else {
           s.geometry = make_geometry(part, transforms[p], moves, &s.sphere);
         }
+        if (!s.sphere) s.face_normals = face_normals_of(part);
         const unsigned id = rtcAttachGeometry(top, s.geometry);
         rtcReleaseGeometry(s.geometry);  // the scene holds it
         if (id != surfaces.size()) throw std::logic_error("unexpected Embree geometry id");
@@ -172,11 +192,14 @@ struct Caster::Impl {
         if (!moves && !first) continue;
         Surface& s = surfaces[i];
         const Eigen::Affine3d& a = transforms[p];
+        const Eigen::Vector3d scale = a.linear().colwise().norm();
+        s.similarity = scale.maxCoeff() - scale.minCoeff() < 1e-9 * scale.maxCoeff();
+        s.normal_to_world = s.similarity ? Eigen::Matrix3f((a.linear() / scale.x()).cast<float>())
+                                         : Eigen::Matrix3f(a.linear().inverse().transpose().cast<float>());
         if (instanced) {
           float xfm[12];
           to_embree(a, xfm);
           rtcSetGeometryTransform(s.geometry, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
-          s.normal_to_world = a.linear().inverse().transpose().cast<float>();
           rtcCommitGeometry(s.geometry);
         } else if (!first) {
           auto* v = static_cast<float*>(rtcGetGeometryBufferData(s.geometry, RTC_BUFFER_TYPE_VERTEX, 0));
@@ -218,27 +241,39 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
   for (int u = 0; u < W; ++u) rx[u] = sensor.ray(float(u), 0.f).x();
   for (int v = 0; v < H; ++v) ry[v] = sensor.ray(0.f, float(v)).y();
 
+  // Normals go straight from each surface's mesh frame to the optical frame.
+  std::vector<Eigen::Matrix3f> normal_to_camera(surfaces.size());
+  for (std::size_t k = 0; k < surfaces.size(); ++k) normal_to_camera[k] = Rt * surfaces[k].normal_to_world;
+
+  auto ray_of = [&](int u, int v) {
+    Eigen::Vector3f ray(rx[u], ry[v], 1.f);
+    if (jitter) {
+      const Eigen::Vector2f& j = (*jitter)[std::size_t(v) * W + u];
+      ray.x() += float(j.x() / sensor.fx), ray.y() += float(j.y() / sensor.fy);
+    }
+    return ray;
+  };
+
+  // A strip of 4 rows is traced tile by tile into a small buffer, then shaded row by row, so
+  // the frame's arrays are written sequentially rather than four rows at a time.
+  struct Hit {
+    float t, ngx, ngy, ngz, u, v;
+    unsigned surface, prim;
+  };
   parallel_for(static_cast<std::size_t>(tiles_y), impl_->options.threads, [&](std::size_t ty) {
+    thread_local std::vector<Hit> strip;
+    strip.resize(std::size_t(kTile) * tiles_x * kTile);
+    const int stride = tiles_x * kTile;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) RTCRayHit16 rh;
     alignas(64) int valid[16];
-    int px[16], py[16];
-    Eigen::Vector3f rays[16];  // optical-frame ray of each lane, z = 1
     for (int tx = 0; tx < tiles_x; ++tx) {
       for (int k = 0; k < 16; ++k) {
         const int u = tx * kTile + (k & 3), v = int(ty) * kTile + (k >> 2);
-        px[k] = u, py[k] = v;
         valid[k] = (u < W && v < H) ? -1 : 0;
-        const int uc = std::min(u, W - 1), vc = std::min(v, H - 1);
-        Eigen::Vector3f ray(rx[uc], ry[vc], 1.f);
-        if (jitter) {
-          const Eigen::Vector2f& j = (*jitter)[std::size_t(vc) * W + uc];
-          ray.x() += float(j.x() / sensor.fx), ray.y() += float(j.y() / sensor.fy);
-        }
-        rays[k] = ray;
-        const Eigen::Vector3f d = R * ray;
+        const Eigen::Vector3f d = R * ray_of(std::min(u, W - 1), std::min(v, H - 1));
         rh.ray.org_x[k] = origin.x(), rh.ray.org_y[k] = origin.y(), rh.ray.org_z[k] = origin.z();
         rh.ray.dir_x[k] = d.x(), rh.ray.dir_y[k] = d.y(), rh.ray.dir_z[k] = d.z();
         rh.ray.tnear[k] = 0.0f;
@@ -252,36 +287,66 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
       }
       rtcIntersect16(valid, scene, &context, &rh);
       for (int k = 0; k < 16; ++k) {
-        if (!valid[k]) continue;
-        const std::size_t i = std::size_t(py[k]) * W + px[k];
-        if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
-          frame.gt_depth[i] = frame.depth[i] = Frame::kInvalid;
-          frame.points[i] = frame.normals[i] = Eigen::Vector3f::Constant(Frame::kInvalid);
-          frame.class_id[i] = frame.instance_id[i] = 0;
-          frame.rgb[i] = Rgb8{0, 0, 0};
+        Hit& h = strip[std::size_t(k >> 2) * stride + tx * kTile + (k & 3)];
+        h.surface = rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID
+                        ? RTC_INVALID_GEOMETRY_ID
+                        : (instanced ? rh.hit.instID[0][k] : rh.hit.geomID[k]);
+        h.t = rh.ray.tfar[k];
+        h.ngx = rh.hit.Ng_x[k], h.ngy = rh.hit.Ng_y[k], h.ngz = rh.hit.Ng_z[k];
+        h.u = rh.hit.u[k], h.v = rh.hit.v[k];
+        h.prim = rh.hit.primID[k];
+      }
+    }
+    // Raw pointers: stores through the byte-sized arrays would otherwise make the compiler
+    // reload every vector's data pointer after each store.
+    float* const depth = frame.depth.data();
+    float* const gt_depth = frame.gt_depth.data();
+    Eigen::Vector3f* const points = frame.points.data();
+    Eigen::Vector3f* const normals = frame.normals.data();
+    std::uint16_t* const class_id = frame.class_id.data();
+    std::uint16_t* const instance_id = frame.instance_id.data();
+    Rgb8* const rgb = frame.rgb.data();
+    const Eigen::Vector3f nan3 = Eigen::Vector3f::Constant(Frame::kInvalid);
+    for (int r = 0; r < kTile; ++r) {
+      const int v = int(ty) * kTile + r;
+      if (v >= H) break;
+      const Hit* row = strip.data() + std::size_t(r) * stride;
+      for (int u = 0; u < W; ++u) {
+        const Hit& h = row[u];
+        const std::size_t i = std::size_t(v) * W + u;
+        if (h.surface == RTC_INVALID_GEOMETRY_ID) {
+          gt_depth[i] = depth[i] = Frame::kInvalid;
+          points[i] = normals[i] = nan3;
+          class_id[i] = instance_id[i] = 0;
+          rgb[i] = Rgb8{0, 0, 0};
           continue;
         }
-        const unsigned sid = instanced ? rh.hit.instID[0][k] : rh.hit.geomID[k];
-        const Surface& s = surfaces[sid];
-        frame.class_id[i] = s.object->class_id;
-        frame.instance_id[i] = s.object->instance_id;
-        frame.rgb[i] = s.object->color ? *s.object->color
-                       : s.sphere ? s.part->mesh.base_color
-                                  : s.part->mesh.color_at(rh.hit.primID[k], rh.hit.u[k], rh.hit.v[k]);
-        const float t = rh.ray.tfar[k];  // = depth, since the optical ray has z = 1
+        const Surface& s = surfaces[h.surface];
+        class_id[i] = s.object->class_id;
+        instance_id[i] = s.object->instance_id;
+        rgb[i] = s.object->color ? *s.object->color
+                 : s.sphere      ? s.part->mesh.base_color
+                                 : s.part->mesh.color_at(h.prim, h.u, h.v);
+        const float t = h.t;  // = depth, since the optical ray has z = 1
         if (t < min_range || t > max_range) {
-          frame.gt_depth[i] = frame.depth[i] = Frame::kInvalid;
-          frame.points[i] = frame.normals[i] = Eigen::Vector3f::Constant(Frame::kInvalid);
+          gt_depth[i] = depth[i] = Frame::kInvalid;
+          points[i] = normals[i] = nan3;
           continue;
         }
-        const Eigen::Vector3f& ray = rays[k];
-        Eigen::Vector3f n(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
-        n = Rt * (instanced ? Eigen::Vector3f(s.normal_to_world * n) : n);
-        n *= 1.0f / std::sqrt(n.squaredNorm());
+        const Eigen::Vector3f ray = ray_of(u, v);
+        Eigen::Vector3f n;
+        if (s.face_normals && s.similarity) {
+          n = normal_to_camera[h.surface] * (*s.face_normals)[h.prim];
+        } else {
+          // Embree reports Ng in the instanced mesh's frame, or in the world when flattened.
+          n = Eigen::Vector3f(h.ngx, h.ngy, h.ngz);
+          n = instanced ? Eigen::Vector3f(normal_to_camera[h.surface] * n) : Eigen::Vector3f(Rt * n);
+          n *= 1.0f / std::sqrt(n.squaredNorm());
+        }
         if (n.dot(ray) > 0) n = -n;  // surfaces are two-sided: face the camera
-        frame.gt_depth[i] = frame.depth[i] = t;
-        frame.points[i] = ray * t;
-        frame.normals[i] = n;
+        gt_depth[i] = depth[i] = t;
+        points[i] = ray * t;
+        normals[i] = n;
       }
     }
   });

@@ -38,7 +38,10 @@ struct Frame {
   std::vector<std::uint16_t> class_id;     ///< 0 = no hit, else index+1 into the class table
   std::vector<std::uint16_t> instance_id;  ///< 0 = no hit, else object index+1
   std::vector<Rgb8> rgb;
-  std::vector<std::uint8_t> motion;  ///< ground truth: 1 where a moving surface is or was
+  /// Ground-truth motion, bit flags: kMovedHere where the surface hit now moved since the
+  /// previous frame, kMovedAway where a surface that moved was hit in the previous frame. A
+  /// pixel is in the motion mask when either is set.
+  std::vector<std::uint8_t> motion;
   std::vector<ObjectPose> objects;
 
   int width() const { return sensor.width; }
@@ -52,6 +55,8 @@ struct Frame {
   void resize(const SensorModel& s);
 
   static constexpr float kInvalid = std::numeric_limits<float>::quiet_NaN();
+  static constexpr std::uint8_t kMovedHere = 1;
+  static constexpr std::uint8_t kMovedAway = 2;
 };
 
 }  // namespace kinsim

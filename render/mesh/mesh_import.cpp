@@ -127,6 +127,8 @@ struct JpegError {
   char message[JMSG_LENGTH_MAX];
 };
 
+void jpeg_quiet(j_common_ptr) {}  // recoverable warnings: the texture is still usable
+
 void jpeg_fail(j_common_ptr info) {
   auto* e = reinterpret_cast<JpegError*>(info->err);
   info->err->format_message(info, e->message);
@@ -138,6 +140,7 @@ std::shared_ptr<Texture> decode_jpeg(const Bytes& bytes, std::string* err) {
   JpegError jerr{};
   info.err = jpeg_std_error(&jerr.mgr);
   jerr.mgr.error_exit = jpeg_fail;
+  jerr.mgr.output_message = jpeg_quiet;
   auto tex = std::make_shared<Texture>();  // allocated before setjmp: nothing leaks on longjmp
   if (setjmp(jerr.jump)) {
     *err = jerr.message;
@@ -256,6 +259,7 @@ json parse_json(const fs::path& file, const char* begin, const char* end) {
 GltfSource parse_glb(const fs::path& file, const Bytes& b) {
   if (b.size() < 12) fail(file, "truncated binary glTF (no complete header)");
   if (le32(b, 0) != 0x46546C67u) fail(file, "not a binary glTF (bad magic)");
+  if (le32(b, 4) == 1) return {json{{"asset", {{"version", "1.0"}}}}, std::nullopt};  // to assimp
   if (le32(b, 4) != 2)
     fail(file, "binary glTF version " + std::to_string(le32(b, 4)) + " unsupported");
   const std::size_t total = le32(b, 8);
@@ -970,8 +974,26 @@ Model GltfReader::read() {
   return model;
 }
 
+Model import_assimp(const fs::path& file, std::vector<std::string>* warnings);
+
+/// glTF 1.0 (version "1.0" or the number 1) predates this reader; assimp still reads it.
+bool is_gltf1(const json& doc) {
+  const json* asset = doc.is_object() && doc.contains("asset") ? &doc["asset"] : nullptr;
+  const json* version =
+      asset && asset->is_object() && asset->contains("version") ? &(*asset)["version"] : nullptr;
+  if (!version) return false;
+  if (version->is_number()) return version->get<double>() < 2.0;
+  return version->is_string() && version->get<std::string>().rfind("1.", 0) == 0;
+}
+
 Model import_gltf(const fs::path& file, std::vector<std::string>* warnings) {
-  return GltfReader(parse_gltf_file(file), file, warnings).read();
+  GltfSource source = parse_gltf_file(file);
+  if (is_gltf1(source.doc)) {
+    Model model = import_assimp(file, warnings);
+    model.root = Eigen::AngleAxisd(kPi / 2.0, Eigen::Vector3d::UnitX());  // y-up like 2.0
+    return model;
+  }
+  return GltfReader(std::move(source), file, warnings).read();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1098,7 +1120,27 @@ TriangleMesh assimp_mesh(const aiMesh& in, const aiScene* scene, AssimpTextures&
   return mesh;
 }
 
+/// Assimp's OFF reader reserves whatever the header's counts ask for, so a corrupt count costs
+/// gigabytes before it fails. Each vertex line holds at least 6 bytes and each face line 8.
+void check_off_counts(const fs::path& file) {
+  std::ifstream in(file);
+  std::string magic;
+  double vertices = 0.0, faces = 0.0;
+  in >> magic;
+  if (magic.find("OFF") == std::string::npos || magic.find("BINARY") != std::string::npos) return;
+  if (magic.size() > 3 && magic.compare(magic.size() - 3, 3, "OFF") != 0) return;
+  if (!(in >> vertices >> faces)) return;  // let assimp report it
+  std::error_code ec;
+  const double size = static_cast<double>(fs::file_size(file, ec));
+  if (!ec && 6.0 * vertices + 8.0 * faces > size) {
+    fail(file, "header declares " + std::to_string(static_cast<long long>(vertices)) +
+                   " vertices and " + std::to_string(static_cast<long long>(faces)) +
+                   " faces, more than the file can hold");
+  }
+}
+
 Model import_assimp(const fs::path& file, std::vector<std::string>* warnings) {
+  if (lower(file.extension().string()) == ".off") check_off_counts(file);
   Assimp::Importer importer;
   // Points and lines have no surface to see; let SortByPType drop them.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

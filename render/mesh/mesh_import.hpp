@@ -1,6 +1,8 @@
 #pragma once
-/// Mesh files to Models: .gltf/.glb through tinygltf (hierarchy and animations kept), every
-/// other format through assimp (hierarchy flattened).
+/// Mesh files to Models: glTF 2.0 (.gltf/.glb) through a built-in reader on nlohmann json
+/// (hierarchy and animations kept), every other format through assimp (hierarchy flattened).
+/// tinygltf is not used: libdraco, which assimp links, exports its own incompatible tinygltf
+/// symbols and wins symbol resolution, so tinygltf calls would run draco's copy.
 
 #include <filesystem>
 #include <stdexcept>

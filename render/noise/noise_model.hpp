@@ -1,27 +1,50 @@
 #pragma once
 /// The sensor noise model: stages applied in order to a clean ray-cast frame.
+///   1. LateralJitter      where each pixel samples the scene (sub-pixel Gaussian)
+///   2. ProjectorShadow    only what the projector also sees returns depth
+///   3. AxialNoise         Gaussian along the ray, sigma(z, theta)
+///   4. DisparityQuantizer 1/8 px disparity levels, whole millimetres
+///   5. Dropouts           range, grazing incidence, correlation window across jumps
+/// then points are recomputed from the final depth on each pixel's own ray.
 
 #include <cstdint>
 
 #include "render/cast/caster.hpp"
 #include "render/frame/frame.hpp"
+#include "render/noise/axial_noise.hpp"
+#include "render/noise/disparity_quantizer.hpp"
+#include "render/noise/dropouts.hpp"
+#include "render/noise/lateral_jitter.hpp"
 #include "render/noise/noise_config.hpp"
+#include "render/noise/noise_geometry.hpp"
+#include "render/noise/projector_shadow.hpp"
 
 namespace kinsim {
 
 class NoiseModel {
  public:
-  explicit NoiseModel(NoiseConfig config) : config_(config) {}
+  explicit NoiseModel(NoiseConfig config);
 
   /// Turns the clean frame (depth == gt_depth) into what the sensor reports: depth, points and
   /// normals change, gt_depth and the labels stay. `caster` is committed at the frame's time.
-  /// Randomness depends only on (seed, frame.index, pixel, stage).
+  /// Randomness depends only on (seed, frame.index, pixel, stage), so the output is the same
+  /// for any thread count. Keeps scratch buffers between calls: call from one thread.
   void apply(Frame& frame, const Caster& caster, std::uint64_t seed) const;
 
   const NoiseConfig& config() const { return config_; }
 
  private:
+  /// points = ray(u, v) * depth, so the organized cloud stays a pinhole image; normals NaN
+  /// where there is no return.
+  void finish(Frame& frame, int threads) const;
+
   NoiseConfig config_;
+  LateralJitter lateral_;
+  ProjectorShadow shadow_;
+  AxialNoise axial_;
+  DisparityQuantizer quantizer_;
+  Dropouts dropouts_;
+  mutable RayTable rays_;
 };
 
 }  // namespace kinsim

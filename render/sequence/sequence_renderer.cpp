@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "common/parallel.hpp"
+
 namespace kinsim {
 
 namespace {
@@ -51,11 +53,9 @@ Frame SequenceRenderer::render(int index) {
 
 void SequenceRenderer::render(int index, Frame& frame) {
   const std::vector<std::uint8_t> moved = moved_objects(index);
-  bool any_moved = false;
-  for (auto m : moved) any_moved = any_moved || m;
+  const bool any_moved = std::find(moved.begin(), moved.end(), 1) != moved.end();
   // The motion mask needs where moved objects were one frame earlier.
-  std::vector<std::uint16_t> previous;
-  if (any_moved) previous = instance_ids_of(index - 1);
+  if (any_moved) instance_ids_of(index - 1);
 
   const double t = spec_.frame_time(index);
   caster_->update(t);
@@ -67,13 +67,20 @@ void SequenceRenderer::render(int index, Frame& frame) {
     const WorldObject& obj = world_.objects()[o];
     frame.objects.push_back({obj.name, obj.instance_id, obj.pose_at(t), moved[o] != 0});
   }
-  std::fill(frame.motion.begin(), frame.motion.end(), 0);
-  if (any_moved) {
-    auto was_moving = [&](std::uint16_t id) { return id != 0 && moved[id - 1]; };
-    for (std::size_t i = 0; i < frame.size(); ++i)
-      frame.motion[i] = was_moving(frame.instance_id[i]) || was_moving(previous[i]);
-  }
-  cached_ids_ = frame.instance_id;
+
+  // One pass: the motion flags from this frame's and the previous frame's instance ids, and
+  // this frame's ids kept for the next call.
+  cached_ids_.resize(frame.size());
+  const auto was_moving = [&](std::uint16_t id) { return id != 0 && moved[id - 1]; };
+  parallel_for_chunks(frame.size(), options_.threads, 1 << 14, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      const std::uint16_t now = frame.instance_id[i];
+      frame.motion[i] = any_moved ? std::uint8_t((was_moving(now) ? Frame::kMovedHere : 0) |
+                                                 (was_moving(cached_ids_[i]) ? Frame::kMovedAway : 0))
+                                  : std::uint8_t(0);
+      cached_ids_[i] = now;
+    }
+  });
   cached_index_ = index;
 }
 

@@ -14,6 +14,7 @@
 #include "render/io/png_io.hpp"
 #include "render/io/preview.hpp"
 #include "render/io/sha256.hpp"
+#include "render/noise/noise_config_json.hpp"
 
 #ifndef KINSIM_VERSION
 #define KINSIM_VERSION "0.0.0"
@@ -119,8 +120,7 @@ void SequenceWriter::write_kinsim(const Frame& f) {
       [&] { write_png_gray16(dir_ / ("labels/class/" + n + ".png"), W, H, f.class_id.data()); record("labels/class/" + n + ".png"); },
       [&] { write_png_gray16(dir_ / ("labels/instance/" + n + ".png"), W, H, f.instance_id.data()); record("labels/instance/" + n + ".png"); },
       [&] {
-        std::vector<std::uint16_t> m(f.motion.begin(), f.motion.end());
-        for (auto& v : m) v = v ? 65535 : 0;  // visible in any viewer, still 16-bit like labels
+        const std::vector<std::uint16_t> m(f.motion.begin(), f.motion.end());  // flags 0..3
         write_png_gray16(dir_ / ("motion/" + n + ".png"), W, H, m.data());
         record("motion/" + n + ".png");
       },
@@ -179,7 +179,7 @@ void SequenceWriter::finish() {
   m["scene"] = spec_.file;
   m["seed"] = spec_.seed;
   m["fps"] = spec_.fps;
-  m["noise"] = noise_model_name(spec_.noise.model);
+  m["noise"] = noise_config_json(spec_.noise);
   m["layout"] = options_.layout == OutputLayout::kTum ? "tum" : "kinsim";
   m["pcd_viewpoint"] = options_.viewpoint == ViewpointConvention::kWorld ? "world" : "sensor";
   m["conventions"] = {{"world", "right-handed, z up, metres (REP-103)"},

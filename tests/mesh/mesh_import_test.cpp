@@ -261,7 +261,7 @@ TEST(MeshImport, LargeGltfHierarchyWithDegenerateTriangles) {
   }
   bool dropped = false;
   for (const auto& w : warnings) {
-    dropped |= w.find("2CylinderEngine.glb: dropped ") == 0 &&
+    dropped |= w.find("2CylinderEngine.glb: dropped ") != std::string::npos &&
                w.find(" degenerate triangles") != std::string::npos;
   }
   EXPECT_TRUE(dropped);
@@ -412,6 +412,49 @@ TEST(MeshImport, HandMadeGltfHierarchyAnimationAndYUpToZUp) {
   fs::remove_all(dir);
 }
 
+TEST(MeshImport, BaseColourFactorTintsTheTexture) {
+  const fs::path dir = scratch_dir();
+  fs::copy_file(fs::path(KINSIM_SOURCE_DIR) / "meshes/assets/textured_crate.png", dir / "wood.png");
+  Blob b;
+  const int pos = b.add<float>({0, 0, 0, 1, 0, 0, 0, 1, 0}, 5126, "VEC3");
+  const float u = 20.5f / 32, v = 10.5f / 32;  // texel (20, 10): plank (200, 154, 96)
+  const int uv = b.add<float>({u, v, u, v, u, v}, 5126, "VEC2");
+  write_file(dir / "tint.bin", std::string(b.bytes.begin(), b.bytes.end()));
+  const json doc = {
+      {"asset", {{"version", "2.0"}}},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}}}},
+      {"meshes",
+       {{{"primitives",
+          {{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}}, {"material", 0}}}}}}},
+      {"materials",
+       {{{"pbrMetallicRoughness",
+          {{"baseColorFactor", {0.5, 1.0, 1.0, 1.0}}, {"baseColorTexture", {{"index", 0}}}}}}}},
+      {"textures", {{{"source", 0}}}},
+      {"images", {{{"uri", "wood.png"}}}},
+      {"buffers", {{{"uri", "tint.bin"}, {"byteLength", b.bytes.size()}}}},
+      {"bufferViews", b.views},
+      {"accessors", b.accessors},
+  };
+  write_file(dir / "tint.gltf", doc.dump());
+  const Model m = import_model(dir / "tint.gltf");
+  const TriangleMesh& mesh = m.parts.at(0).mesh;
+  ASSERT_TRUE(mesh.texture);
+  // Red: sRGB 200 -> linear 0.5776, times 0.5 -> 0.2888 -> sRGB 0.5738 -> 146.
+  EXPECT_EQ(mesh.color_at(0, 0.3f, 0.3f), (Rgb8{146, 154, 96}));
+  fs::remove_all(dir);
+}
+
+TEST(MeshImport, Gltf1FallsBackToAssimpAndTurnsZUp) {
+  REQUIRE_TEST_MODELS();
+  const Model m = import_model(kModels / "glTF/BoxTextured-glTF/BoxTextured.gltf");
+  EXPECT_EQ(m.triangle_count(), 12u);
+  EXPECT_TRUE((m.root * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitZ()));
+  ASSERT_TRUE(m.parts.at(0).mesh.texture);
+  EXPECT_EQ(m.parts[0].mesh.texture->width,
+            png_size(kModels / "glTF/BoxTextured-glTF/CesiumLogoFlat.png").first);
+}
+
 TEST(MeshImport, ShippedTexturedCrate) {
   const fs::path f = fs::path(KINSIM_SOURCE_DIR) / "meshes/assets/textured_crate.gltf";
   std::vector<std::string> warnings;
@@ -489,7 +532,8 @@ TEST(MeshImport, ObjWithJpegTexturesLoadsThemOrSaysWhy) {
       EXPECT_EQ(jpeg_sizes.count({p.mesh.texture->width, p.mesh.texture->height}), 1u);
     } else {
       EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
-        return w.find("spider.obj: texture '") == 0 && w.find(".jpg'") != std::string::npos;
+        return w.find("spider.obj: texture '") != std::string::npos &&
+               w.find(".jpg'") != std::string::npos;
       }));
     }
   }

@@ -120,15 +120,25 @@ TEST(Primitives, SphereVerticesOnTheSurfaceAndVolume) {
   expect_outward_convex(m);
 }
 
-TEST(Primitives, SphereEdgesStayWithinTheChordTolerance) {
+TEST(Primitives, SphereRingAndMeridianEdgesStayWithinTheChordTolerance) {
   const double r = 0.3;
   const TriangleMesh m = primitives::sphere(r);
+  int checked = 0;
   for (const auto& t : m.triangles) {
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d mid = 0.5 * (vertex(m, t[k]) + vertex(m, t[(k + 1) % 3]));
-      ASSERT_LE(r - mid.norm(), primitives::kChordTolerance * 1.001);
+      const Eigen::Vector3d a = vertex(m, t[k]);
+      const Eigen::Vector3d b = vertex(m, t[(k + 1) % 3]);
+      // Edges along a circle of latitude (same z) or a meridian (same azimuth); quad
+      // diagonals cross both and are not what the tolerance bounds.
+      const bool ring = std::abs(a.z() - b.z()) < 1e-7;
+      const bool meridian =
+          std::abs(a.x() * b.y() - a.y() * b.x()) < 1e-7 && a.head<2>().dot(b.head<2>()) >= 0;
+      if (!ring && !meridian) continue;
+      ++checked;
+      ASSERT_LE(r - (0.5 * (a + b)).norm(), primitives::kChordTolerance * 1.001);
     }
   }
+  EXPECT_GT(checked, 1000);
 }
 
 TEST(Primitives, CylinderShapeAndVolume) {

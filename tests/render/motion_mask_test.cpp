@@ -54,6 +54,12 @@ TEST(MotionMask, CoversTheBallsOldAndNewPixels) {
         const bool expected = !post && index > 0 && (now > 0 || before > 0);
         expected_pixels += expected;
         mismatches += expected != (f.motion[i] != 0);
+        // Where the ball is now, the flag says so; where it only was, the other flag.
+        if (expected && !post) {
+          const bool here = now > 0, away = before > 0;
+          mismatches += here != ((f.motion[i] & Frame::kMovedHere) != 0);
+          mismatches += (away && !here) != (f.motion[i] == Frame::kMovedAway);
+        }
       }
     EXPECT_EQ(mismatches, 0) << "frame " << index;
     if (index > 0) {

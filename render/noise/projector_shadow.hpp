@@ -1,0 +1,33 @@
+#pragma once
+/// Baseline occlusion: a structured-light sensor measures depth only where its projector's
+/// pattern lands, so surfaces the projector cannot see return nothing. With the projector
+/// `baseline` m along +x of the camera, shadows fall beside the left edges of foreground
+/// objects, f * b * (1/z_near - 1/z_far) px wide.
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "render/cast/caster.hpp"
+#include "render/frame/frame.hpp"
+#include "render/noise/noise_config.hpp"
+
+namespace kinsim {
+
+class ProjectorShadow {
+ public:
+  explicit ProjectorShadow(ProjectorShadowConfig config) : config_(config) {}
+
+  /// Invalidates depth and points of every pixel whose hit (frame.points, optical frame) the
+  /// projector does not see: a surface facing away from it, or anything on the segment from
+  /// the hit to the projector (one occlusion ray per pixel, 16-ray packets). Not thread-safe.
+  void apply(Frame& frame, const Caster& caster) const;
+
+ private:
+  ProjectorShadowConfig config_;
+  mutable std::vector<Eigen::Vector3f> from_, to_;  ///< world frame
+  mutable std::vector<std::uint8_t> trace_, blocked_;
+};
+
+}  // namespace kinsim
