@@ -15,7 +15,7 @@ PACKAGES=(
   build-essential cmake pkg-config git
   libembree-dev libassimp-dev libtinygltf-dev libeigen3-dev libpcl-dev libopenexr-dev
   libosmesa6-dev libflann-dev libsvm-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libpng-dev libtbb-dev libgtest-dev libbenchmark-dev assimp-testmodels
+  libpng-dev libjpeg-dev libtbb-dev libgtest-dev libbenchmark-dev assimp-testmodels
 )
 
 install_packages() {

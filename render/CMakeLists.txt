@@ -1,8 +1,10 @@
 # kinsim::render — scene model, mesh import, sensor, Embree casting, noise, writers.
 # Each stage compiles as its own object library (so it builds and tests alone); together they
 # form the one installed static library.
-set(KINSIM_RENDER_DEPS embree assimp::assimp TinyGLTF::TinyGLTF yaml-cpp
-    nlohmann_json::nlohmann_json PNG::PNG OpenEXR::OpenEXR TBB::tbb)
+# TinyGLTF precedes assimp: assimp's draco carries its own tinygltf, and the first one in the
+# link line is the one every caller gets.
+set(KINSIM_RENDER_DEPS embree TinyGLTF::TinyGLTF assimp::assimp yaml-cpp
+    nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG OpenEXR::OpenEXR TBB::tbb)
 set(KINSIM_RENDER_PARTS)
 
 function(kinsim_render_part name)

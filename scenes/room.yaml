@@ -40,3 +40,6 @@ objects:
   - {name: books, class: books, shape: {type: box, size: [0.6, 0.25, 0.25]}, pose: {position: [2.95, 2.8, 0.44]}, color: [160, 40, 40]}
   - {name: vase, class: vase, shape: {type: cone, radius: 0.08, height: 0.3}, pose: {position: [2.8, -0.5, 0.91]}, color: [230, 230, 240]}
   - {name: ball, class: sphere, shape: {type: sphere, radius: 0.12}, pose: {position: [1.6, 0.9, 0.12]}, color: [240, 200, 40]}
+  # A textured glTF asset (0.4 m cube): colours come from its texture.
+  - {name: crate, class: crate, mesh: ../meshes/assets/textured_crate.gltf, pose: {position: [2.3, 1.0, 0.2], rotation_deg: [0, 0, 25]}}
+  - {name: crate_small, class: crate, mesh: ../meshes/assets/textured_crate.gltf, scale: 0.6, pose: {position: [2.35, 1.0, 0.52], rotation_deg: [0, 0, -10]}}
