@@ -44,6 +44,8 @@ set_target_properties(kinsim_render PROPERTIES EXPORT_NAME render OUTPUT_NAME ki
 target_link_libraries(kinsim_render PUBLIC kinsim::common Eigen3::Eigen
   PRIVATE ${KINSIM_RENDER_DEPS})
 install(TARGETS kinsim_render EXPORT kinsimTargets)
-install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/render FILES_MATCHING PATTERN "*.hpp")
+# import_detail.hpp and gltf_accessor.hpp are the mesh importers' private helpers.
+install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/render FILES_MATCHING PATTERN "*.hpp"
+  PATTERN "import_detail.hpp" EXCLUDE PATTERN "gltf_accessor.hpp" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/meshes/procedural/
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/meshes/procedural FILES_MATCHING PATTERN "*.hpp")

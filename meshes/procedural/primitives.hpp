@@ -1,7 +1,12 @@
 #pragma once
 /// Tessellated primitives, centred at their local origin (the scene schema's conventions).
-/// Curved surfaces are tessellated finely enough that the chord error stays below
-/// `kChordTolerance`, so rasterized and ray-cast depth agree to well under a millimetre.
+/// Curved surfaces are tessellated so that every edge around a ring (and, for the sphere, along
+/// a meridian) keeps its chord error, the gap between edge and true surface, below
+/// `kChordTolerance`. Triangle interiors sag further: a sphere quad's diagonal spans about
+/// sqrt(2) ring steps, so its midpoint lies about twice the tolerance (0.4 mm) inside the
+/// surface. Along a viewing ray that gap grows as 1 / cos(incidence angle), so depth from the
+/// tessellation and from an exact surface (the caster's analytic sphere) agree to a fraction
+/// of a millimetre facing the camera but differ by millimetres or more near silhouettes.
 
 #include <Eigen/Core>
 

@@ -1,8 +1,10 @@
 #pragma once
-/// Mesh files to Models: glTF 2.0 (.gltf/.glb) through a built-in reader on nlohmann json
-/// (hierarchy and animations kept), every other format through assimp (hierarchy flattened).
-/// tinygltf is not used: libdraco, which assimp links, exports its own incompatible tinygltf
-/// symbols and wins symbol resolution, so tinygltf calls would run draco's copy.
+/// Mesh files to Models: glTF 2.0 (.gltf/.glb) through tinygltf, with the node hierarchy and
+/// animations kept (gltf_import.cpp); every other format, glTF 1.0 included, through assimp
+/// with the hierarchy flattened (assimp_import.cpp). Textures are PNG or JPEG.
+///
+/// libdraco, which assimp links, exports an older tinygltf under the same symbol names, so
+/// TinyGLTF::TinyGLTF must precede assimp::assimp on the link line (render/CMakeLists.txt).
 
 #include <filesystem>
 #include <stdexcept>

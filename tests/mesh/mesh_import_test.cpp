@@ -1,7 +1,11 @@
 #include "render/mesh/mesh_import.hpp"
 
+#include <dlfcn.h>
+#include <png.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -120,16 +124,60 @@ TEST(MeshImport, BrokenAssimpTestFiles) {
   }
 }
 
+std::string mesh_error_text(const fs::path& file) {
+  try {
+    import_model(file);
+  } catch (const MeshError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 TEST(MeshImport, BrokenGltfTestFiles) {
   REQUIRE_TEST_MODELS();
+  // badArray's 'primitives' is an object, which tinygltf skips: the mesh has no triangles.
   for (const char* f :
        {"glTF2/MissingBin/BoxTextured.gltf", "glTF2/RecursiveNodes/RecursiveNodes.gltf",
         "glTF2/IndexOutOfRange/AllIndicesOutOfRange.gltf",
         "glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb",
-        "glTF2/draco/2CylinderEngine.gltf", "glTF2/TestNoRootNode/SceneWithoutNodes.gltf"}) {
+        "glTF2/draco/2CylinderEngine.gltf", "glTF2/TestNoRootNode/SceneWithoutNodes.gltf",
+        "glTF2/wrongTypes/badArray.gltf"}) {
     SCOPED_TRACE(f);
     expect_mesh_error(kModels / f);
   }
+  // The causes are named: tinygltf's own message, and the extension tinygltf stumbles over.
+  EXPECT_NE(mesh_error_text(kModels / "glTF2/MissingBin/BoxTextured.gltf").find("BoxTextured0.bin"),
+            std::string::npos);
+  EXPECT_NE(mesh_error_text(kModels / "glTF2/draco/2CylinderEngine.gltf")
+                .find("requires unsupported extension KHR_draco_mesh_compression"),
+            std::string::npos);
+  EXPECT_NE(mesh_error_text(kModels / "glTF2/RecursiveNodes/RecursiveNodes.gltf").find("twice"),
+            std::string::npos);
+}
+
+TEST(MeshImport, LooselyTypedGltfFilesLoadAsTinygltfReadsThem) {
+  REQUIRE_TEST_MODELS();
+  // assimp's wrongTypes samples: tinygltf skips members of the wrong type instead of failing.
+  // A texture index of -1 and a pbrMetallicRoughness that is an array leave the box untextured;
+  // a numeric name, a malformed extension or a malformed normal texture leave the colour texture.
+  const fs::path dir = kModels / "glTF2/wrongTypes";
+  for (const auto& [f, textured] : std::map<std::string, bool>{{"badUint.gltf", false},
+                                                               {"badObject.gltf", false},
+                                                               {"badString.gltf", true},
+                                                               {"badExtension.gltf", true},
+                                                               {"badNumber.gltf", true}}) {
+    SCOPED_TRACE(f);
+    std::vector<std::string> warnings;
+    const Model m = import_model(dir / f, &warnings);
+    EXPECT_EQ(m.triangle_count(), 12u);
+    EXPECT_EQ(static_cast<bool>(m.parts.at(0).mesh.texture), textured);
+    for (const auto& w : warnings) EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+  }
+  std::vector<std::string> warnings;
+  import_model(dir / "badNumber.gltf", &warnings);
+  ASSERT_EQ(warnings.size(), 1u);  // tinygltf's complaint, passed on
+  EXPECT_NE(warnings[0].find("badNumber.gltf: 'index' property is missing"), std::string::npos)
+      << warnings[0];
 }
 
 TEST(MeshImport, TruncatedAndGarbageFiles) {
@@ -445,6 +493,185 @@ TEST(MeshImport, BaseColourFactorTintsTheTexture) {
   fs::remove_all(dir);
 }
 
+/// A one-triangle glTF, `name`.gltf plus `name`.bin, whose material's base colour texture is
+/// `image` (a glTF image object); every vertex has texture coordinate (0.25, 0.5).
+fs::path write_textured_triangle(const fs::path& dir, const std::string& name, const json& image,
+                                 const json& extensions_required = json::array()) {
+  Blob b;
+  const int pos = b.add<float>({0, 0, 0, 1, 0, 0, 0, 1, 0}, 5126, "VEC3");
+  const int uv = b.add<float>({0.25f, 0.5f, 0.25f, 0.5f, 0.25f, 0.5f}, 5126, "VEC2");
+  write_file(dir / (name + ".bin"), std::string(b.bytes.begin(), b.bytes.end()));
+  json doc = {
+      {"asset", {{"version", "2.0"}}},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}}}},
+      {"meshes",
+       {{{"primitives",
+          {{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}}, {"material", 0}}}}}}},
+      {"materials", {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}}},
+      {"textures", {{{"source", 0}}}},
+      {"images", {image}},
+      {"buffers", {{{"uri", name + ".bin"}, {"byteLength", b.bytes.size()}}}},
+      {"bufferViews", b.views},
+      {"accessors", b.accessors},
+  };
+  if (!extensions_required.empty()) doc["extensionsRequired"] = extensions_required;
+  write_file(dir / (name + ".gltf"), doc.dump());
+  return dir / (name + ".gltf");
+}
+
+TEST(MeshImport, SixteenBitGltfTextureKeepsTheHighByte) {
+  const fs::path dir = scratch_dir();
+  // 2 x 1 pixels of 16-bit RGB, which tinygltf's decoder returns as 16-bit RGBA.
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = 2;
+  png.height = 1;
+  png.format = PNG_FORMAT_LINEAR_RGB;
+  const std::uint16_t pixels[] = {51400, 13000, 65535, 2815, 0, 65534};
+  ASSERT_TRUE(png_image_write_to_file(&png, (dir / "deep.png").c_str(), 0, pixels, 0, nullptr))
+      << png.message;
+  const Model m = import_model(write_textured_triangle(dir, "deep", {{"uri", "deep.png"}}));
+  const TriangleMesh& mesh = m.parts.at(0).mesh;
+  ASSERT_TRUE(mesh.texture);
+  EXPECT_EQ(mesh.texture->width, 2);
+  EXPECT_EQ(mesh.texture->height, 1);
+  // 51400 = 200 * 256 + 200, 13000 = 50 * 256 + 200, 2815 = 10 * 256 + 255.
+  EXPECT_EQ(mesh.texture->rgb, (std::vector<std::uint8_t>{200, 50, 255, 10, 0, 255}));
+  fs::remove_all(dir);
+}
+
+TEST(MeshImport, UnusableGltfImagesCostOnlyTheTexture) {
+  const fs::path dir = scratch_dir();
+  write_file(dir / "junk.png", "not an image at all");
+  for (const char* image : {"junk.png", "missing.png"}) {
+    SCOPED_TRACE(image);
+    std::vector<std::string> warnings;
+    const Model m = import_model(write_textured_triangle(dir, "tri", {{"uri", image}}), &warnings);
+    EXPECT_EQ(m.triangle_count(), 1u);
+    EXPECT_FALSE(m.parts.at(0).mesh.texture);
+    EXPECT_TRUE(has_warning(warnings, "tri.gltf: image 0: ")) << ::testing::PrintToString(warnings);
+    EXPECT_TRUE(has_warning(warnings, "; using the base colour"));
+    for (const auto& w : warnings) {
+      EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+      EXPECT_EQ(w.find("; ;"), std::string::npos) << w;
+    }
+  }
+  fs::remove_all(dir);
+}
+
+/// A binary glTF: 12-byte header, JSON chunk, BIN chunk, each padded to 4 bytes.
+void write_glb(const fs::path& p, const json& doc, std::vector<unsigned char> bin) {
+  std::string text = doc.dump();
+  while (text.size() % 4) text += ' ';
+  while (bin.size() % 4) bin.push_back(0);
+  std::string out;
+  auto u32 = [&out](std::size_t v) {
+    for (int i = 0; i < 4; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
+  };
+  out += "glTF";
+  u32(2);
+  u32(12 + 8 + text.size() + 8 + bin.size());
+  u32(text.size());
+  u32(0x4E4F534A);  // "JSON"
+  out += text;
+  u32(bin.size());
+  u32(0x004E4942);  // "BIN\0"
+  out.append(bin.begin(), bin.end());
+  write_file(p, out);
+}
+
+TEST(MeshImport, GlbImageOutsideItsBufferIsAnError) {
+  const fs::path dir = scratch_dir();
+  Blob b;
+  const int pos = b.add<float>({0, 0, 0, 1, 0, 0, 0, 1, 0}, 5126, "VEC3");
+  const int uv = b.add<float>({0, 0, 1, 0, 0, 1}, 5126, "VEC2");
+  // tinygltf would hand the image loader these 4096 bytes of a 60-byte buffer unchecked.
+  b.views.push_back({{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 4096}});
+  const json doc = {
+      {"asset", {{"version", "2.0"}}},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}}}},
+      {"meshes",
+       {{{"primitives",
+          {{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}}, {"material", 0}}}}}}},
+      {"materials", {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}}},
+      {"textures", {{{"source", 0}}}},
+      {"images", {{{"bufferView", b.views.size() - 1}, {"mimeType", "image/png"}}}},
+      {"buffers", {{{"byteLength", b.bytes.size()}}}},
+      {"bufferViews", b.views},
+      {"accessors", b.accessors},
+  };
+  write_glb(dir / "overrun.glb", doc, b.bytes);
+  expect_mesh_error(dir / "overrun.glb");
+  EXPECT_NE(mesh_error_text(dir / "overrun.glb").find("image 0: bufferView overruns its buffer"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(MeshImport, TinygltfMessagesBecomeOneLine) {
+  const fs::path dir = scratch_dir();
+  // tinygltf collects a complaint about the normal texture, then fails on the image that names
+  // both a uri and a bufferView: two lines of error text, one line of MeshError.
+  Blob b;
+  const int pos = b.add<float>({0, 0, 0, 1, 0, 0, 0, 1, 0}, 5126, "VEC3");
+  write_file(dir / "two.bin", std::string(b.bytes.begin(), b.bytes.end()));
+  const json doc = {
+      {"asset", {{"version", "2.0"}}},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}}}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", pos}}}}}}}}},
+      {"materials", {{{"normalTexture", {{"scale", 1.0}}}}}},
+      {"images", {{{"uri", "a.png"}, {"bufferView", 0}}}},
+      {"buffers", {{{"uri", "two.bin"}, {"byteLength", b.bytes.size()}}}},
+      {"bufferViews", b.views},
+      {"accessors", b.accessors},
+  };
+  write_file(dir / "two.gltf", doc.dump());
+  expect_mesh_error(dir / "two.gltf");
+  const std::string what = mesh_error_text(dir / "two.gltf");
+  EXPECT_NE(what.find("NormalTextureInfo.; Only one of `bufferView` or `uri`"), std::string::npos)
+      << what;
+  fs::remove_all(dir);
+}
+
+TEST(MeshImport, RequiredGltfExtensions) {
+  const fs::path dir = scratch_dir();
+  fs::copy_file(fs::path(KINSIM_SOURCE_DIR) / "meshes/assets/textured_crate.png", dir / "wood.png");
+  const json image = {{"uri", "wood.png"}};
+  // Compressed geometry cannot be read; a material extension can be ignored; quantized
+  // attributes are plain accessors and need no remark.
+  const fs::path meshopt =
+      write_textured_triangle(dir, "meshopt", image, {"EXT_meshopt_compression"});
+  expect_mesh_error(meshopt);
+  EXPECT_NE(mesh_error_text(meshopt).find("requires unsupported extension EXT_meshopt_compression"),
+            std::string::npos);
+  std::vector<std::string> warnings;
+  const Model m = import_model(
+      write_textured_triangle(dir, "other", image,
+                              {"KHR_mesh_quantization", "KHR_materials_emissive_strength"}),
+      &warnings);
+  EXPECT_TRUE(m.parts.at(0).mesh.texture);
+  ASSERT_EQ(warnings.size(), 1u) << ::testing::PrintToString(warnings);
+  EXPECT_EQ(warnings[0], (dir / "other.gltf").string() +
+                             ": required extension KHR_materials_emissive_strength ignored");
+  fs::remove_all(dir);
+}
+
+TEST(MeshImport, TinygltfCallsReachLibtinygltf) {
+  // assimp links libdraco, which exports its own, older tinygltf under the same symbol names;
+  // whichever library comes first in the lookup order serves every call. The link line lists
+  // TinyGLTF::TinyGLTF before assimp, so this binary must resolve to Debian's libtinygltf.
+  const char* kLoadAscii =  // tinygltf::TinyGLTF::LoadASCIIFromFile(Model*, ...)
+      "_ZN8tinygltf8TinyGLTF17LoadASCIIFromFileEPNS_5ModelEPNSt7__cxx1112basic_stringIcSt11char_"
+      "traitsIcESaIcEEES9_RKS8_j";
+  void* f = dlsym(RTLD_DEFAULT, kLoadAscii);
+  ASSERT_NE(f, nullptr) << dlerror();
+  Dl_info info{};
+  ASSERT_NE(dladdr(f, &info), 0);
+  EXPECT_NE(std::string(info.dli_fname).find("libtinygltf"), std::string::npos) << info.dli_fname;
+}
+
 TEST(MeshImport, Gltf1FallsBackToAssimpAndTurnsZUp) {
   REQUIRE_TEST_MODELS();
   const Model m = import_model(kModels / "glTF/BoxTextured-glTF/BoxTextured.gltf");
@@ -453,6 +680,10 @@ TEST(MeshImport, Gltf1FallsBackToAssimpAndTurnsZUp) {
   ASSERT_TRUE(m.parts.at(0).mesh.texture);
   EXPECT_EQ(m.parts[0].mesh.texture->width,
             png_size(kModels / "glTF/BoxTextured-glTF/CesiumLogoFlat.png").first);
+  // This one declares "version": 1, a number, which tinygltf refuses outright.
+  const Model truck = import_model(kModels / "glTF/CesiumMilkTruck/CesiumMilkTruck.gltf");
+  EXPECT_GT(truck.triangle_count(), 1000u);
+  EXPECT_TRUE((truck.root * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitZ()));
 }
 
 TEST(MeshImport, ShippedTexturedCrate) {
@@ -515,28 +746,55 @@ TEST(MeshImport, ObjVertexColours) {
   }
 }
 
-TEST(MeshImport, ObjWithJpegTexturesLoadsThemOrSaysWhy) {
+double channel_mean(const Texture& t, int c) {
+  double sum = 0.0;
+  for (std::size_t i = c; i < t.rgb.size(); i += 3) sum += t.rgb[i];
+  return sum / (static_cast<double>(t.width) * t.height);
+}
+
+TEST(MeshImport, ObjJpegTexturesKeepTheirColours) {
   REQUIRE_TEST_MODELS();
-  std::set<std::pair<int, int>> jpeg_sizes;
-  for (const auto& e : fs::directory_iterator(kModels / "OBJ")) {
-    if (e.path().extension() == ".jpg") jpeg_sizes.insert(jpeg_size(e.path()));
+  // Each JPEG's size, mean colour and the texel at (w/4, h/4) as stb_image decodes it, a
+  // decoder independent of libjpeg. The two decoders differ by at most 3 per texel, far less
+  // than the five textures differ from one another.
+  struct Reference {
+    const char* file;
+    int width, height;
+    double mean[3];
+    Rgb8 quarter;
+  };
+  const Reference refs[] = {
+      {"SpiderTex.jpg", 249, 250, {91.57, 81.34, 52.28}, {20, 10, 0}},
+      {"drkwood2.jpg", 768, 768, {69.85, 38.69, 14.34}, {99, 66, 31}},
+      {"engineflare1.jpg", 128, 128, {64.91, 33.55, 30.33}, {34, 10, 10}},
+      {"wal67ar_small.jpg", 250, 250, {73.77, 64.86, 46.17}, {20, 10, 0}},
+      {"wal69ar_small.jpg", 250, 250, {119.77, 106.08, 84.17}, {136, 118, 96}}};
+  for (const Reference& r : refs) {
+    EXPECT_EQ(jpeg_size(kModels / "OBJ" / r.file), std::make_pair(r.width, r.height)) << r.file;
   }
   std::vector<std::string> warnings;
   const Model m = import_model(kModels / "OBJ/spider.obj", &warnings);
   EXPECT_GT(m.triangle_count(), 1000u);
-  // JPEG decoding is optional (libjpeg): each textured part either has the image's size or
-  // a warning names the texture it could not use.
+  std::set<std::string> matched;
   for (const ModelPart& p : m.parts) {
     if (p.mesh.uvs.empty()) continue;
-    if (p.mesh.texture) {
-      EXPECT_EQ(jpeg_sizes.count({p.mesh.texture->width, p.mesh.texture->height}), 1u);
-    } else {
-      EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
-        return w.find("spider.obj: texture '") != std::string::npos &&
-               w.find(".jpg'") != std::string::npos;
-      }));
+    ASSERT_TRUE(p.mesh.texture) << (warnings.empty() ? "no warning" : warnings[0]);
+    const Texture& t = *p.mesh.texture;
+    const Reference* found = nullptr;
+    for (const Reference& r : refs) {
+      bool same = r.width == t.width && r.height == t.height;
+      for (int c = 0; c < 3 && same; ++c) same = std::abs(channel_mean(t, c) - r.mean[c]) < 1.0;
+      if (same) found = &r;
     }
+    ASSERT_NE(found, nullptr) << t.width << " x " << t.height << " texture matches no JPEG";
+    matched.insert(found->file);
+    const std::size_t q = 3 * (static_cast<std::size_t>(t.height / 4) * t.width + t.width / 4);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(t.rgb[q + c], found->quarter[c], 4) << found->file;
   }
+  // The file's four materials in use; Brusttex (wal69ar_small.jpg) is defined but unused.
+  EXPECT_EQ(matched, (std::set<std::string>{"SpiderTex.jpg", "drkwood2.jpg", "engineflare1.jpg",
+                                            "wal67ar_small.jpg"}));
+  EXPECT_FALSE(has_warning(warnings, "texture"));
 }
 
 TEST(MeshImport, ObjWithPngTextureFlipsVToTheTopRow) {
