@@ -12,7 +12,8 @@ namespace kinsim::cli {
 void add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   auto suite = std::make_shared<std::string>("render");
-  CLI::App* cmd = app.add_subcommand("bench", "Benchmarks (medians; ratios measured in the same run)");
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Benchmarks (medians; ratios measured in the same run)");
   cmd->add_option("suite", *suite, "Suite: render")->check(CLI::IsMember({"render"}));
   cmd->add_option("--scene", o->scene.scene, "Scene YAML (default: the built-in default scene)");
   cmd->add_option("--sensor", o->sensor, "kinect-vga or kinect-qvga (default: both)");

@@ -22,8 +22,7 @@ struct ConvertArgs {
 void run_convert(const ConvertArgs& a) {
   const std::filesystem::path out(a.out);
   const std::string ext = out.extension().string();
-  if (ext != ".pcd" && ext != ".ply")
-    throw UsageError(a.out + ": output must end in .pcd or .ply");
+  if (ext != ".pcd" && ext != ".ply") throw UsageError(a.out + ": output must end in .pcd or .ply");
   if (a.sample < 0) throw UsageError("--sample must be >= 0");
   std::vector<std::string> warnings;
   const Model model = import_model(a.in, &warnings);
@@ -31,8 +30,10 @@ void run_convert(const ConvertArgs& a) {
   const PointSet points = a.sample > 0
                               ? sample_surface(model, std::size_t(a.sample), std::uint64_t(a.seed))
                               : model_vertices(model);
-  if (ext == ".pcd") write_points_pcd(out, points);
-  else write_points_ply(out, points);
+  if (ext == ".pcd")
+    write_points_pcd(out, points);
+  else
+    write_points_ply(out, points);
   std::printf("wrote %zu points to %s\n", points.size(), a.out.c_str());
 }
 
@@ -44,7 +45,8 @@ void add_convert_command(CLI::App& app) {
       "convert", "Mesh to point cloud: vertices with texture colour, or --sample N surface points");
   cmd->add_option("input", a->in, "Mesh file (OBJ, PLY, STL, glTF, FBX, ... )")->required();
   cmd->add_option("output", a->out, "Output .pcd or .ply")->required();
-  cmd->add_option("--sample", a->sample, "Sample N points uniformly over the surface (area-weighted)");
+  cmd->add_option("--sample", a->sample,
+                  "Sample N points uniformly over the surface (area-weighted)");
   cmd->add_option("--seed", a->seed, "Seed for --sample");
   cmd->callback([a] { run_convert(*a); });
 }

@@ -34,14 +34,19 @@ void run_render(const RenderArgs& a) {
   OutputOptions out;
   out.threads = a.threads;
   out.previews = !a.no_preview;
-  if (a.layout == "tum") out.layout = OutputLayout::kTum;
-  else if (a.layout != "kinsim") throw UsageError("--layout: expected kinsim or tum, got '" + a.layout + "'");
-  if (a.viewpoint == "world") out.viewpoint = ViewpointConvention::kWorld;
-  else if (a.viewpoint != "sensor") throw UsageError("--viewpoint: expected sensor or world, got '" + a.viewpoint + "'");
+  if (a.layout == "tum")
+    out.layout = OutputLayout::kTum;
+  else if (a.layout != "kinsim")
+    throw UsageError("--layout: expected kinsim or tum, got '" + a.layout + "'");
+  if (a.viewpoint == "world")
+    out.viewpoint = ViewpointConvention::kWorld;
+  else if (a.viewpoint != "sensor")
+    throw UsageError("--viewpoint: expected sensor or world, got '" + a.viewpoint + "'");
 
   // Everything that can fail on bad input happens before the first file is written.
   SequenceRenderer renderer(spec, RenderOptions{a.threads, parse_strategy(a.strategy)});
-  for (const std::string& w : renderer.warnings()) std::fprintf(stderr, "kinsim: warning: %s\n", w.c_str());
+  for (const std::string& w : renderer.warnings())
+    std::fprintf(stderr, "kinsim: warning: %s\n", w.c_str());
 
   SequenceWriter writer(a.out, renderer.spec(), renderer.world(), out, command_line());
   Progress progress("render", spec.frames, "frames");
@@ -59,14 +64,19 @@ void run_render(const RenderArgs& a) {
 
 void add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a scene into organized clouds, depth, labels and motion");
-  cmd->add_option("scene", args->scene.scene, "Scene YAML file (default: the built-in default scene)");
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render a scene into organized clouds, depth, labels and motion");
+  cmd->add_option("scene", args->scene.scene,
+                  "Scene YAML file (default: the built-in default scene)");
   cmd->add_option("--out", args->out, "Output folder")->required();
   args->scene.add_overrides(cmd);
-  cmd->add_option("--threads", args->threads, "Threads (0 = all cores); output does not depend on it");
-  cmd->add_option("--layout", args->layout, "kinsim (PCD, PNG, EXR, labels, motion) or tum (TUM RGB-D)");
+  cmd->add_option("--threads", args->threads,
+                  "Threads (0 = all cores); output does not depend on it");
+  cmd->add_option("--layout", args->layout,
+                  "kinsim (PCD, PNG, EXR, labels, motion) or tum (TUM RGB-D)");
   cmd->add_option("--viewpoint", args->viewpoint,
-                  "PCD VIEWPOINT: sensor (identity, the optical frame's own, as OpenNI) or world (camera pose)");
+                  "PCD VIEWPOINT: sensor (identity, the optical frame's own, as OpenNI) or world "
+                  "(camera pose)");
   cmd->add_option("--strategy", args->strategy, "Embree scene update: instanced or flattened");
   cmd->add_flag("--no-preview", args->no_preview, "Skip preview/ pictures");
   cmd->callback([args] { run_render(*args); });

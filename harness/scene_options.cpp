@@ -10,20 +10,22 @@
 namespace kinsim::cli {
 
 void SceneOptions::add_overrides(CLI::App* cmd) {
-  cmd->add_option("--sensor", sensor, "Sensor preset: kinect-vga (640x480) or kinect-qvga (320x240)");
+  cmd->add_option("--sensor", sensor,
+                  "Sensor preset: kinect-vga (640x480) or kinect-qvga (320x240)");
   cmd->add_option("--frames", frames, "Number of frames (overrides the scene's)");
   cmd->add_option("--seed", seed, "Random seed (overrides the scene's)");
   cmd->add_option("--noise", noise, "Noise model: none (overrides the scene's)");
 }
 
 SceneSpec SceneOptions::load() const {
-  SceneSpec spec = scene.empty()
-                       ? parse_scene(default_scene_yaml(), default_scene_name(),
-                                     std::filesystem::path(KINSIM_SOURCE_DIR) / "scenes")
-                       : load_scene(scene);
+  SceneSpec spec = scene.empty() ? parse_scene(default_scene_yaml(), default_scene_name(),
+                                               std::filesystem::path(KINSIM_SOURCE_DIR) / "scenes")
+                                 : load_scene(scene);
   if (!sensor.empty()) {
     auto preset = SensorModel::preset(sensor);
-    if (!preset) throw UsageError("--sensor: unknown sensor '" + sensor + "' (expected kinect-vga or kinect-qvga)");
+    if (!preset)
+      throw UsageError("--sensor: unknown sensor '" + sensor +
+                       "' (expected kinect-vga or kinect-qvga)");
     spec.sensor = *preset;
   }
   if (frames) {

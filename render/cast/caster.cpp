@@ -75,16 +75,16 @@ struct Caster::Impl {
 
   /// A geometry for one part in its own frame (instanced) or in `to_world` (flattened).
   /// Spheres stay exact unless a flattened non-uniform scale turns them into ellipsoids.
-  RTCGeometry make_geometry(const ModelPart& part, const Eigen::Affine3d& to_world,
-                            bool dynamic, bool* sphere) {
+  RTCGeometry make_geometry(const ModelPart& part, const Eigen::Affine3d& to_world, bool dynamic,
+                            bool* sphere) {
     const bool uniform = (to_world.linear().colwise().norm().maxCoeff() -
                           to_world.linear().colwise().norm().minCoeff()) < 1e-9;
     *sphere = part.analytic_sphere_radius > 0 &&
               (uniform || options.strategy == CastStrategy::kInstanced);
     if (*sphere) {
       RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                            RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+          g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
       write_sphere(part, to_world, v);
       if (dynamic) rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_REFIT);
       rtcCommitGeometry(g);
@@ -186,25 +186,29 @@ struct Caster::Impl {
     std::size_t i = 0;
     for (const WorldObject& obj : world.objects()) {
       const bool moves = obj.moves();
-      const auto transforms = (moves || first) ? obj.part_transforms(t)
-                                               : std::vector<Eigen::Affine3d>{};
+      const auto transforms =
+          (moves || first) ? obj.part_transforms(t) : std::vector<Eigen::Affine3d>{};
       for (std::size_t p = 0; p < obj.model->parts.size(); ++p, ++i) {
         if (!moves && !first) continue;
         Surface& s = surfaces[i];
         const Eigen::Affine3d& a = transforms[p];
         const Eigen::Vector3d scale = a.linear().colwise().norm();
         s.similarity = scale.maxCoeff() - scale.minCoeff() < 1e-9 * scale.maxCoeff();
-        s.normal_to_world = s.similarity ? Eigen::Matrix3f((a.linear() / scale.x()).cast<float>())
-                                         : Eigen::Matrix3f(a.linear().inverse().transpose().cast<float>());
+        s.normal_to_world = s.similarity
+                                ? Eigen::Matrix3f((a.linear() / scale.x()).cast<float>())
+                                : Eigen::Matrix3f(a.linear().inverse().transpose().cast<float>());
         if (instanced) {
           float xfm[12];
           to_embree(a, xfm);
           rtcSetGeometryTransform(s.geometry, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
           rtcCommitGeometry(s.geometry);
         } else if (!first) {
-          auto* v = static_cast<float*>(rtcGetGeometryBufferData(s.geometry, RTC_BUFFER_TYPE_VERTEX, 0));
-          if (s.sphere) write_sphere(*s.part, a, v);
-          else write_vertices(s.part->mesh, a, v);
+          auto* v =
+              static_cast<float*>(rtcGetGeometryBufferData(s.geometry, RTC_BUFFER_TYPE_VERTEX, 0));
+          if (s.sphere)
+            write_sphere(*s.part, a, v);
+          else
+            write_vertices(s.part->mesh, a, v);
           rtcUpdateGeometryBuffer(s.geometry, RTC_BUFFER_TYPE_VERTEX, 0);
           rtcCommitGeometry(s.geometry);
         }
@@ -219,9 +223,15 @@ Caster::Caster(const World& world, CastOptions options)
     : impl_(std::make_unique<Impl>(world, options)) {}
 Caster::~Caster() = default;
 
-void Caster::update(double t) { impl_->update(t, false); }
-void* Caster::embree_scene() const { return impl_->top; }
-int Caster::threads() const { return resolve_threads(impl_->options.threads); }
+void Caster::update(double t) {
+  impl_->update(t, false);
+}
+void* Caster::embree_scene() const {
+  return impl_->top;
+}
+int Caster::threads() const {
+  return resolve_threads(impl_->options.threads);
+}
 
 void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from_camera,
                   Frame& frame, const std::vector<Eigen::Vector2f>* jitter) const {
@@ -243,7 +253,8 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
 
   // Normals go straight from each surface's mesh frame to the optical frame.
   std::vector<Eigen::Matrix3f> normal_to_camera(surfaces.size());
-  for (std::size_t k = 0; k < surfaces.size(); ++k) normal_to_camera[k] = Rt * surfaces[k].normal_to_world;
+  for (std::size_t k = 0; k < surfaces.size(); ++k)
+    normal_to_camera[k] = Rt * surfaces[k].normal_to_world;
 
   auto ray_of = [&](int u, int v) {
     Eigen::Vector3f ray(rx[u], ry[v], 1.f);
@@ -340,7 +351,8 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
         } else {
           // Embree reports Ng in the instanced mesh's frame, or in the world when flattened.
           n = Eigen::Vector3f(h.ngx, h.ngy, h.ngz);
-          n = instanced ? Eigen::Vector3f(normal_to_camera[h.surface] * n) : Eigen::Vector3f(Rt * n);
+          n = instanced ? Eigen::Vector3f(normal_to_camera[h.surface] * n)
+                        : Eigen::Vector3f(Rt * n);
           n *= 1.0f / std::sqrt(n.squaredNorm());
         }
         if (n.dot(ray) > 0) n = -n;  // surfaces are two-sided: face the camera

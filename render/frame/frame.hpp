@@ -31,10 +31,10 @@ struct Frame {
   /// Pose of the optical frame (x right, y down, z forward) in the world (z up).
   Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
 
-  std::vector<float> depth;            ///< m along the optical axis, as the sensor reports it
-  std::vector<float> gt_depth;         ///< m, noise-free ray-cast depth
-  std::vector<Eigen::Vector3f> points; ///< optical frame, consistent with depth
-  std::vector<Eigen::Vector3f> normals;///< geometric normal, optical frame, facing the camera
+  std::vector<float> depth;                ///< m along the optical axis, as the sensor reports it
+  std::vector<float> gt_depth;             ///< m, noise-free ray-cast depth
+  std::vector<Eigen::Vector3f> points;     ///< optical frame, consistent with depth
+  std::vector<Eigen::Vector3f> normals;    ///< geometric normal, optical frame, facing the camera
   std::vector<std::uint16_t> class_id;     ///< 0 = no hit, else index+1 into the class table
   std::vector<std::uint16_t> instance_id;  ///< 0 = no hit, else object index+1
   std::vector<Rgb8> rgb;

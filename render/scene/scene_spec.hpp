@@ -37,12 +37,12 @@ const char* shape_type_name(ShapeSpec::Type type);
 struct ObjectSpec {
   std::string name;
   std::string class_name;
-  std::optional<ShapeSpec> shape;            ///< exactly one of shape and mesh
-  std::optional<std::filesystem::path> mesh; ///< resolved against the scene file's folder
+  std::optional<ShapeSpec> shape;             ///< exactly one of shape and mesh
+  std::optional<std::filesystem::path> mesh;  ///< resolved against the scene file's folder
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
-  std::optional<Rgb8> color;                 ///< overrides the mesh's own colours
-  Trajectory trajectory;                     ///< the pose, keyframed or fixed
-  int line = 0;                              ///< where the object starts in the file
+  std::optional<Rgb8> color;  ///< overrides the mesh's own colours
+  Trajectory trajectory;      ///< the pose, keyframed or fixed
+  int line = 0;               ///< where the object starts in the file
 };
 
 struct CameraSpec {

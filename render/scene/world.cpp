@@ -20,14 +20,22 @@ Model primitive_model(const ShapeSpec& s) {
   m.source = shape_type_name(s.type);
   ModelPart part;
   switch (s.type) {
-    case ShapeSpec::Type::kPlane: part.mesh = primitives::plane(s.size.x(), s.size.y()); break;
-    case ShapeSpec::Type::kBox: part.mesh = primitives::box(s.size); break;
+    case ShapeSpec::Type::kPlane:
+      part.mesh = primitives::plane(s.size.x(), s.size.y());
+      break;
+    case ShapeSpec::Type::kBox:
+      part.mesh = primitives::box(s.size);
+      break;
     case ShapeSpec::Type::kSphere:
       part.mesh = primitives::sphere(s.radius);
       part.analytic_sphere_radius = s.radius;
       break;
-    case ShapeSpec::Type::kCylinder: part.mesh = primitives::cylinder(s.radius, s.height); break;
-    case ShapeSpec::Type::kCone: part.mesh = primitives::cone(s.radius, s.height); break;
+    case ShapeSpec::Type::kCylinder:
+      part.mesh = primitives::cylinder(s.radius, s.height);
+      break;
+    case ShapeSpec::Type::kCone:
+      part.mesh = primitives::cone(s.radius, s.height);
+      break;
     case ShapeSpec::Type::kTorus:
       part.mesh = primitives::torus(s.major_radius, s.minor_radius);
       break;

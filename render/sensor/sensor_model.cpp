@@ -5,7 +5,9 @@
 
 namespace kinsim {
 
-SensorModel SensorModel::kinect_vga() { return SensorModel{}; }
+SensorModel SensorModel::kinect_vga() {
+  return SensorModel{};
+}
 
 SensorModel SensorModel::kinect_qvga() {
   SensorModel s;
@@ -36,8 +38,7 @@ std::string SensorModel::validate() const {
   else if (!(baseline >= 0) || !std::isfinite(baseline))
     why << "baseline must be >= 0, got " << baseline;
   else if (!(min_range >= 0) || !(max_range > min_range) || !std::isfinite(max_range))
-    why << "range must satisfy 0 <= min_range < max_range, got " << min_range << ".."
-        << max_range;
+    why << "range must satisfy 0 <= min_range < max_range, got " << min_range << ".." << max_range;
   return why.str();
 }
 

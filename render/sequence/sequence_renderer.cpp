@@ -75,9 +75,10 @@ void SequenceRenderer::render(int index, Frame& frame) {
   parallel_for_chunks(frame.size(), options_.threads, 1 << 14, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       const std::uint16_t now = frame.instance_id[i];
-      frame.motion[i] = any_moved ? std::uint8_t((was_moving(now) ? Frame::kMovedHere : 0) |
-                                                 (was_moving(cached_ids_[i]) ? Frame::kMovedAway : 0))
-                                  : std::uint8_t(0);
+      frame.motion[i] = any_moved
+                            ? std::uint8_t((was_moving(now) ? Frame::kMovedHere : 0) |
+                                           (was_moving(cached_ids_[i]) ? Frame::kMovedAway : 0))
+                            : std::uint8_t(0);
       cached_ids_[i] = now;
     }
   });

@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/scratch_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -21,12 +23,7 @@ struct Result {
   std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using kinsim::testing::slurp;
 
 /// Runs `kinsim ARGS` with stdout and stderr captured separately.
 Result kinsim(const std::string& args) {
@@ -46,17 +43,8 @@ Result kinsim(const std::string& args) {
   return r;
 }
 
-class Cli : public ::testing::Test {
+class Cli : public kinsim::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("kinsim_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   fs::path write(const std::string& name, const std::string& text) {
     const fs::path p = dir_ / name;
     std::ofstream(p, std::ios::binary) << text;
@@ -73,7 +61,6 @@ class Cli : public ::testing::Test {
     EXPECT_FALSE(fs::exists(out)) << "output written for: " << args;
   }
 
-  fs::path dir_;
 };
 
 TEST_F(Cli, VersionAndHelp) {
@@ -92,17 +79,21 @@ TEST_F(Cli, VersionAndHelp) {
 }
 
 TEST_F(Cli, BadScenesFailWithOneLineNamingFileAndLine) {
-  const fs::path unknown = write("unknown.yaml", "frames: 2\nobjects:\n  - {name: a, shape: {type: sphere, radius: 1}, colour: [1, 2, 3]}\n");
+  const fs::path unknown = write(
+      "unknown.yaml",
+      "frames: 2\nobjects:\n  - {name: a, shape: {type: sphere, radius: 1}, colour: [1, 2, 3]}\n");
   expect_clean_failure("render " + unknown.string(), {"unknown.yaml:3:", "unknown key 'colour'"});
   const fs::path malformed = write("malformed.yaml", "frames: [1, 2\nseed: {\n");
   expect_clean_failure("render " + malformed.string(), {"malformed.yaml:", "malformed YAML"});
   const fs::path zero = write("zero.yaml", "sensor: {width: 0, height: 480}\n");
   expect_clean_failure("render " + zero.string(), {"zero.yaml:1:", "sensor.width"});
-  const fs::path negative = write("negative.yaml", "objects:\n  - {name: b, shape: {type: box, size: [1, -1, 1]}}\n");
+  const fs::path negative =
+      write("negative.yaml", "objects:\n  - {name: b, shape: {type: box, size: [1, -1, 1]}}\n");
   expect_clean_failure("render " + negative.string(), {"negative.yaml:2:", "size must be > 0"});
   const fs::path type = write("type.yaml", "frames: {a: 1}\n");
   expect_clean_failure("render " + type.string(), {"type.yaml:1:", "frames must be an integer"});
-  expect_clean_failure("render " + (dir_ / "missing.yaml").string(), {"missing.yaml", "cannot open"});
+  expect_clean_failure("render " + (dir_ / "missing.yaml").string(),
+                       {"missing.yaml", "cannot open"});
   expect_clean_failure("render --sensor kinect-v9", {"--sensor", "kinect-v9"});
   expect_clean_failure("render --frames 0", {"--frames"});
 }
@@ -110,9 +101,13 @@ TEST_F(Cli, BadScenesFailWithOneLineNamingFileAndLine) {
 TEST_F(Cli, BadMeshesFailWithOneLineNamingSceneLineAndMesh) {
   const std::string broken = "/usr/share/assimp/models/invalid/empty.obj";
   ASSERT_TRUE(fs::exists(broken));
-  const fs::path scene = write("broken.yaml", "objects:\n  - {name: ok, shape: {type: sphere, radius: 1}}\n  - {name: bad, mesh: " + broken + "}\n");
+  const fs::path scene =
+      write("broken.yaml",
+            "objects:\n  - {name: ok, shape: {type: sphere, radius: 1}}\n  - {name: bad, mesh: " +
+                broken + "}\n");
   expect_clean_failure("render " + scene.string(), {"broken.yaml:3:", "empty.obj"});
-  const fs::path missing = write("missing_mesh.yaml", "objects:\n  - {name: m, mesh: nowhere.glb}\n");
+  const fs::path missing =
+      write("missing_mesh.yaml", "objects:\n  - {name: m, mesh: nowhere.glb}\n");
   expect_clean_failure("render " + missing.string(), {"missing_mesh.yaml:2:", "nowhere.glb"});
   // A glTF binary cut in half.
   const std::string glb = slurp(fs::path(KINSIM_SOURCE_DIR) / "meshes/assets/textured_crate.gltf");
@@ -131,8 +126,10 @@ std::map<std::string, std::string> tree(const fs::path& root) {
 
 TEST_F(Cli, OutputIsByteIdenticalForAnyThreadCount) {
   const fs::path a = dir_ / "a", b = dir_ / "b";
-  ASSERT_EQ(kinsim("render --sensor kinect-qvga --frames 4 --threads 1 --out " + a.string()).code, 0);
-  ASSERT_EQ(kinsim("render --sensor kinect-qvga --frames 4 --threads 2 --out " + b.string()).code, 0);
+  ASSERT_EQ(kinsim("render --sensor kinect-qvga --frames 4 --threads 1 --out " + a.string()).code,
+            0);
+  ASSERT_EQ(kinsim("render --sensor kinect-qvga --frames 4 --threads 2 --out " + b.string()).code,
+            0);
   auto ta = tree(a), tb = tree(b);
   ASSERT_EQ(ta.size(), tb.size());
   for (const auto& [path, bytes] : ta) {
@@ -140,7 +137,8 @@ TEST_F(Cli, OutputIsByteIdenticalForAnyThreadCount) {
     ASSERT_TRUE(tb.count(path)) << path;
     EXPECT_TRUE(bytes == tb[path]) << path << " differs between 1 and 2 threads";
   }
-  auto ma = nlohmann::json::parse(ta["manifest.json"]), mb = nlohmann::json::parse(tb["manifest.json"]);
+  auto ma = nlohmann::json::parse(ta["manifest.json"]),
+       mb = nlohmann::json::parse(tb["manifest.json"]);
   EXPECT_EQ(ma["files"], mb["files"]);
   EXPECT_EQ(ma["frames"], mb["frames"]);
 }
@@ -149,10 +147,10 @@ TEST_F(Cli, RenderWritesEveryOutputWithItsHashInTheManifest) {
   const fs::path out = dir_ / "r";
   const Result r = kinsim("render --sensor kinect-qvga --frames 2 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"cloud/000000.pcd", "cloud/000001.pcd", "depth/000001.png",
-                        "depth_exr/000001.exr", "gt_depth/000001.exr", "rgb/000001.png",
-                        "labels/class/000001.png", "labels/instance/000001.png",
-                        "motion/000001.png", "preview/000001.png", "manifest.json"})
+  for (const char* f :
+       {"cloud/000000.pcd", "cloud/000001.pcd", "depth/000001.png", "depth_exr/000001.exr",
+        "gt_depth/000001.exr", "rgb/000001.png", "labels/class/000001.png",
+        "labels/instance/000001.png", "motion/000001.png", "preview/000001.png", "manifest.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto m = nlohmann::json::parse(slurp(out / "manifest.json"));
   EXPECT_EQ(m["sensor"]["width"], 320);
@@ -172,16 +170,18 @@ TEST_F(Cli, RenderWritesEveryOutputWithItsHashInTheManifest) {
   EXPECT_EQ(listed, 2u * 9u);
   // The PCD header is PCL's: organized 320 x 240, binary.
   const std::string pcd = slurp(out / "cloud/000001.pcd");
-  EXPECT_NE(pcd.find("FIELDS x y z rgba label\n"), std::string::npos);  // as PCL writes PointXYZRGBL
+  EXPECT_NE(pcd.find("FIELDS x y z rgba label\n"),
+            std::string::npos);  // as PCL writes PointXYZRGBL
   EXPECT_NE(pcd.find("WIDTH 320\nHEIGHT 240\n"), std::string::npos);
   EXPECT_NE(pcd.find("DATA binary\n"), std::string::npos);
 }
 
 TEST_F(Cli, TumLayout) {
   const fs::path out = dir_ / "tum";
-  ASSERT_EQ(kinsim("render --layout tum --sensor kinect-qvga --frames 3 --out " + out.string()).code, 0);
-  for (const char* f : {"rgb.txt", "depth.txt", "groundtruth.txt", "rgb/0.000000.png",
-                        "depth/0.066667.png"})
+  ASSERT_EQ(
+      kinsim("render --layout tum --sensor kinect-qvga --frames 3 --out " + out.string()).code, 0);
+  for (const char* f :
+       {"rgb.txt", "depth.txt", "groundtruth.txt", "rgb/0.000000.png", "depth/0.066667.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   std::istringstream gt(slurp(out / "groundtruth.txt"));
   std::string line;
@@ -207,7 +207,8 @@ TEST_F(Cli, ConvertMeshToCloud) {
   EXPECT_EQ(slurp(ply).rfind("ply\n", 0), 0u);
   ASSERT_EQ(kinsim("convert --sample 500 " + obj + " " + sampled.string()).code, 0);
   EXPECT_NE(slurp(sampled).find("POINTS 500\n"), std::string::npos);
-  const Result bad = kinsim("convert /usr/share/assimp/models/invalid/empty.obj " + (dir_ / "x.pcd").string());
+  const Result bad =
+      kinsim("convert /usr/share/assimp/models/invalid/empty.obj " + (dir_ / "x.pcd").string());
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.err.find("empty.obj"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / "x.pcd"));

@@ -11,6 +11,8 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <gtest/gtest.h>
+
+#include "tests/support/scratch_dir.hpp"
 #include <unistd.h>
 
 namespace kinsim {
@@ -18,18 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class ExrTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("kinsim_exr_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class ExrTest : public testing::ScratchDirTest {};
 
 TEST_F(ExrTest, RoundTripKeepsEveryBitIncludingNaN) {
   const int w = 37, h = 11;

@@ -8,6 +8,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "tests/support/scratch_dir.hpp"
 #include <unistd.h>
 
 namespace kinsim {
@@ -17,23 +19,9 @@ namespace fs = std::filesystem;
 
 // Byte identity with PCL itself is checked in tests/reference; these pin the format without
 // needing PCL.
-class PcdTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("kinsim_pcd_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class PcdTest : public testing::ScratchDirTest {};
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using testing::slurp;
 
 template <typename T>
 T at(const std::string& bytes, std::size_t offset) {

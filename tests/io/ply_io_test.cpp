@@ -7,6 +7,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "tests/support/scratch_dir.hpp"
 #include <unistd.h>
 
 namespace kinsim {
@@ -14,10 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using testing::slurp;
 
 TEST(Ply, BinaryLayoutWithNormalsAndColours) {
   const fs::path file =

@@ -7,6 +7,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "tests/support/scratch_dir.hpp"
 #include <unistd.h>
 #include <zlib.h>
 
@@ -15,23 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class PngTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("kinsim_png_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class PngTest : public testing::ScratchDirTest {};
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using testing::slurp;
 
 std::uint32_t be32(const std::string& s, std::size_t at) {
   return (std::uint32_t{static_cast<std::uint8_t>(s[at])} << 24) |

@@ -180,11 +180,14 @@ TEST(Caster, QvgaIsTheVgaSensorBinned) {
   EXPECT_EQ(f.width(), 320);
   EXPECT_EQ(f.height(), 240);
   // The sphere's centre projects to (cx - 0.1/2 * 290, cy + 0.05/2 * 290) in QVGA.
-  const int u = int(std::lround(159.5 + (-0.1 / 2.0) * 290)), v = int(std::lround(119.5 + 0.025 * 290));
+  const int u = int(std::lround(159.5 + (-0.1 / 2.0) * 290)),
+            v = int(std::lround(119.5 + 0.025 * 290));
   EXPECT_NEAR(f.depth[std::size_t(v) * 320 + u], 1.7, 2e-3);
 }
 
-bool same_bits(const void* a, const void* b, std::size_t n) { return std::memcmp(a, b, n) == 0; }
+bool same_bits(const void* a, const void* b, std::size_t n) {
+  return std::memcmp(a, b, n) == 0;
+}
 
 TEST(Caster, OutputDoesNotDependOnTheThreadCount) {
   const std::string yaml = std::string(kCamera) + R"(

@@ -8,7 +8,9 @@
 namespace kinsim {
 namespace {
 
-SceneSpec parse(const std::string& yaml) { return parse_scene(yaml, "test.yaml", "/scenes"); }
+SceneSpec parse(const std::string& yaml) {
+  return parse_scene(yaml, "test.yaml", "/scenes");
+}
 
 /// The message of the SceneError that parsing `yaml` throws ("" if none).
 std::string error_of(const std::string& yaml) {
@@ -178,7 +180,8 @@ TEST(SceneLoader, MissingFileIsAnError) {
     load_scene("/nonexistent/scene.yaml");
     FAIL() << "no error";
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.yaml: cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.yaml: cannot open"),
+              std::string::npos);
   }
 }
 
