@@ -15,7 +15,9 @@ namespace {
 std::string g_command_line;
 }
 
-const std::string& command_line() { return g_command_line; }
+const std::string& command_line() {
+  return g_command_line;
+}
 
 void set_command_line(int argc, char** argv) {
   g_command_line.clear();
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
   add_convert_command(app);
   add_bench_command(app);
   add_demo_command(app);
+  add_normals_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

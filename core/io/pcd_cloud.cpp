@@ -1,0 +1,254 @@
+#include "core/io/pcd_cloud.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/search/organized_search.hpp"
+
+namespace kinsim::core {
+
+namespace {
+
+struct Field {
+  std::string name;
+  int size = 4;
+  char type = 'F';
+  int count = 1;
+  std::size_t offset = 0;  ///< bytes into a binary record
+  std::size_t column = 0;  ///< first token of an ascii record
+};
+
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+  throw std::runtime_error(path + ": " + why);
+}
+
+/// One element of a field as double, from its little-endian bytes.
+double decode(const char* p, const Field& f) {
+  switch (f.type) {
+    case 'F':
+      if (f.size == 4) {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+      } else {
+        double v;
+        std::memcpy(&v, p, 8);
+        return v;
+      }
+    case 'U': {
+      std::uint64_t v = 0;
+      std::memcpy(&v, p, f.size);
+      return double(v);
+    }
+    default: {
+      std::int64_t v = 0;
+      std::memcpy(&v, p, f.size);
+      const int shift = 64 - 8 * f.size;
+      return double((v << shift) >> shift);  /// sign-extend
+    }
+  }
+}
+
+std::uint32_t decode_bits(const char* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+/// Where each field the core uses lives, or -1.
+struct Layout {
+  int x = -1, y = -1, z = -1, rgb = -1, nx = -1, ny = -1, nz = -1, curvature = -1, label = -1;
+};
+
+}  // namespace
+
+PcdCloud read_pcd(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open file");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+
+  std::vector<Field> fields;
+  PcdCloud cloud;
+  long long points = -1;
+  std::string data;
+  std::size_t pos = 0;
+  while (data.empty()) {
+    const std::size_t eol = bytes.find('\n', pos);
+    if (eol == std::string::npos) fail(path, "header has no DATA line");
+    std::istringstream line(bytes.substr(pos, eol - pos));
+    pos = eol + 1;
+    std::string key;
+    if (!(line >> key) || key[0] == '#') continue;
+    std::vector<std::string> values;
+    for (std::string v; line >> v;) values.push_back(v);
+    if (key == "FIELDS") {
+      fields.resize(values.size());
+      for (std::size_t i = 0; i < values.size(); ++i) fields[i].name = values[i];
+    } else if (key == "SIZE" || key == "TYPE" || key == "COUNT") {
+      if (values.size() != fields.size()) fail(path, key + " does not match FIELDS");
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        if (key == "SIZE") fields[i].size = std::atoi(values[i].c_str());
+        if (key == "TYPE") fields[i].type = values[i][0];
+        if (key == "COUNT") fields[i].count = std::atoi(values[i].c_str());
+      }
+    } else if (key == "WIDTH" && !values.empty()) {
+      cloud.width = std::atoi(values[0].c_str());
+    } else if (key == "HEIGHT" && !values.empty()) {
+      cloud.height = std::atoi(values[0].c_str());
+    } else if (key == "POINTS" && !values.empty()) {
+      points = std::atoll(values[0].c_str());
+    } else if (key == "VIEWPOINT" && values.size() >= 3) {
+      for (int k = 0; k < 3; ++k) cloud.viewpoint[k] = std::strtof(values[k].c_str(), nullptr);
+    } else if (key == "DATA") {
+      data = values.empty() ? std::string("?") : values[0];
+    }
+  }
+  if (cloud.height <= 0) cloud.height = 1;
+  if (cloud.width <= 0 || points != (long long)cloud.width * cloud.height)
+    fail(path, "WIDTH x HEIGHT does not match POINTS");
+
+  Layout at;
+  std::size_t record = 0, tokens = 0;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    Field& f = fields[i];
+    const bool sized = (f.type == 'F' && (f.size == 4 || f.size == 8)) ||
+                       ((f.type == 'U' || f.type == 'I') &&
+                        (f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8));
+    if (!sized || f.count < 1)
+      fail(path, "field " + f.name + " has an unsupported SIZE/TYPE/COUNT");
+    f.offset = record;
+    f.column = tokens;
+    record += std::size_t(f.size) * f.count;
+    tokens += f.count;
+    const int id = int(i);
+    if (f.name == "x") at.x = id;
+    if (f.name == "y") at.y = id;
+    if (f.name == "z") at.z = id;
+    if ((f.name == "rgb" || f.name == "rgba") && f.size == 4) at.rgb = id;
+    if (f.name == "normal_x") at.nx = id;
+    if (f.name == "normal_y") at.ny = id;
+    if (f.name == "normal_z") at.nz = id;
+    if (f.name == "curvature") at.curvature = id;
+    if (f.name == "label") at.label = id;
+  }
+  if (at.x < 0 || at.y < 0 || at.z < 0) fail(path, "fields x y z are required");
+  const bool has_normals = at.nx >= 0 && at.ny >= 0 && at.nz >= 0;
+
+  const std::size_t n = std::size_t(points);
+  cloud.points.resize(n);
+  if (at.rgb >= 0) cloud.rgb.resize(n);
+  if (has_normals) cloud.normals.resize(n);
+  if (at.curvature >= 0) cloud.curvature.resize(n);
+  if (at.label >= 0) cloud.labels.resize(n);
+
+  /// Every encoding reduces to "element e of field f of point i" as bytes or a token.
+  auto fill = [&](auto&& value, auto&& bits) {
+    for (std::size_t i = 0; i < n; ++i) {
+      cloud.points[i] =
+          Eigen::Vector3f(float(value(i, at.x)), float(value(i, at.y)), float(value(i, at.z)));
+      if (at.rgb >= 0) cloud.rgb[i] = bits(i, at.rgb);
+      if (has_normals)
+        cloud.normals[i] =
+            Eigen::Vector3f(float(value(i, at.nx)), float(value(i, at.ny)), float(value(i, at.nz)));
+      if (at.curvature >= 0) cloud.curvature[i] = float(value(i, at.curvature));
+      if (at.label >= 0) cloud.labels[i] = std::uint32_t(value(i, at.label));
+    }
+  };
+
+  if (data == "ascii") {
+    std::vector<std::string> token(n * tokens);
+    std::istringstream body(bytes.substr(pos));
+    for (auto& t : token)
+      if (!(body >> t)) fail(path, "ascii data ends before POINTS points");
+    auto text = [&](std::size_t i, int f) -> const std::string& {
+      return token[i * tokens + fields[f].column];
+    };
+    fill([&](std::size_t i, int f) { return std::strtod(text(i, f).c_str(), nullptr); },
+         [&](std::size_t i, int f) {
+           /// PCL writes rgb as the float with the packed bits, rgba as an unsigned integer.
+           const std::string& t = text(i, f);
+           if (fields[f].type == 'F') {
+             const float v = std::strtof(t.c_str(), nullptr);
+             std::uint32_t b;
+             std::memcpy(&b, &v, 4);
+             return b;
+           }
+           return std::uint32_t(std::strtoull(t.c_str(), nullptr, 10));
+         });
+  } else if (data == "binary") {
+    if (bytes.size() - pos < n * record) fail(path, "binary data ends before POINTS points");
+    const char* base = bytes.data() + pos;
+    fill([&](std::size_t i,
+             int f) { return decode(base + i * record + fields[f].offset, fields[f]); },
+         [&](std::size_t i, int f) { return decode_bits(base + i * record + fields[f].offset); });
+  } else if (data == "binary_compressed") {
+    if (bytes.size() - pos < 8) fail(path, "binary_compressed data has no size header");
+    const std::uint32_t packed = decode_bits(bytes.data() + pos);
+    const std::uint32_t unpacked = decode_bits(bytes.data() + pos + 4);
+    if (bytes.size() - pos - 8 < packed) fail(path, "binary_compressed data is truncated");
+    if (unpacked != n * record) fail(path, "binary_compressed size does not match the fields");
+    std::vector<char> plain;
+    try {
+      plain = lzf_decompress(bytes.data() + pos + 8, packed, unpacked);
+    } catch (const std::exception& e) {
+      fail(path, e.what());
+    }
+    /// Field-major: all points' values of the first field, then of the second, ...
+    auto at_byte = [&](std::size_t i, int f) {
+      return plain.data() + fields[f].offset * n +
+             i * std::size_t(fields[f].size) * fields[f].count;
+    };
+    fill([&](std::size_t i, int f) { return decode(at_byte(i, f), fields[f]); },
+         [&](std::size_t i, int f) { return decode_bits(at_byte(i, f)); });
+  } else {
+    fail(path, "unknown DATA encoding '" + data + "'");
+  }
+  return cloud;
+}
+
+OrganizedCloud to_organized_cloud(const PcdCloud& pcd) {
+  OrganizedCloud cloud;
+  cloud.width = pcd.width;
+  cloud.height = pcd.height;
+  cloud.points = pcd.points;
+  cloud.viewpoint = pcd.viewpoint;
+  if (!cloud.organized()) throw std::runtime_error("cloud is not organized (height 1)");
+  cloud.intrinsics = estimate_intrinsics(cloud).intrinsics;
+  return cloud;
+}
+
+void write_point_normal_pcd(const std::string& path, int width, int height,
+                            const std::vector<Eigen::Vector3f>& points, const NormalCloud& normals,
+                            const Eigen::Vector3f& viewpoint) {
+  /// The header as PCL's generateHeader formats it (classic locale, default float format).
+  std::ostringstream header;
+  header.imbue(std::locale::classic());
+  header << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n"
+            "FIELDS x y z normal_x normal_y normal_z curvature\n"
+            "SIZE 4 4 4 4 4 4 4\nTYPE F F F F F F F\nCOUNT 1 1 1 1 1 1 1\n"
+         << "WIDTH " << width << "\nHEIGHT " << height << "\n"
+         << "VIEWPOINT " << viewpoint.x() << " " << viewpoint.y() << " " << viewpoint.z()
+         << " 1 0 0 0\nPOINTS " << points.size() << "\nDATA binary\n";
+  std::string out = header.str();
+  const std::size_t start = out.size();
+  out.resize(start + points.size() * 28);
+  char* p = out.data() + start;
+  for (std::size_t i = 0; i < points.size(); ++i, p += 28) {
+    const float v[7] = {points[i].x(),          points[i].y(),          points[i].z(),
+                        normals.normals[i].x(), normals.normals[i].y(), normals.normals[i].z(),
+                        normals.curvature[i]};
+    std::memcpy(p, v, 28);
+  }
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  if (!file) throw std::runtime_error(path + ": cannot create file");
+  file.write(out.data(), std::streamsize(out.size()));
+  if (!file) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace kinsim::core
