@@ -23,5 +23,6 @@ void add_convert_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_normals_command(CLI::App& app);
+void add_describe_command(CLI::App& app);
 
 }  // namespace kinsim::cli

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   add_bench_command(app);
   add_demo_command(app);
   add_normals_command(app);
+  add_describe_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

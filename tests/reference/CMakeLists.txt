@@ -34,3 +34,14 @@ target_link_libraries(kinsim_normals_reference_tests PRIVATE kinsim::core
   ${PCL_KDTREE_LIBRARIES} ${PCL_IO_LIBRARIES} GTest::gtest_main kinsim_warnings)
 gtest_discover_tests(kinsim_normals_reference_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# PFH and FPFH against PCL's PFHEstimation and FPFHEstimation; kinsim::core never sees PCL.
+add_executable(kinsim_descriptors_reference_tests descriptors_pcl_test.cpp)
+target_include_directories(kinsim_descriptors_reference_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(kinsim_descriptors_reference_tests PRIVATE ${PCL_DEFINITIONS}
+  KINSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KINSIM_TEST_DATA_DIR="${KINSIM_TEST_DATA_DIR}")
+target_link_libraries(kinsim_descriptors_reference_tests PRIVATE kinsim::core
+  ${PCL_COMMON_LIBRARIES} ${PCL_FEATURES_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
+  ${PCL_KDTREE_LIBRARIES} ${PCL_IO_LIBRARIES} GTest::gtest_main kinsim_warnings)
+gtest_discover_tests(kinsim_descriptors_reference_tests WORKING_DIRECTORY
+  ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
