@@ -164,9 +164,9 @@ std::string disagreeing_objects(const World& world, const Frame& f, const std::v
                                 double tolerance) {
   std::vector<std::size_t> bad(world.objects().size() + 1, 0), hit(bad.size(), 0);
   for (std::size_t i = 0; i < ref.size(); ++i) {
-    if (!std::isfinite(ref[i]) || !std::isfinite(f.depth[i])) continue;
+    if (!std::isfinite(ref[i]) || !std::isfinite(f.gt_depth[i])) continue;
     ++hit[f.instance_id[i]];
-    bad[f.instance_id[i]] += std::abs(double(ref[i]) - double(f.depth[i])) > tolerance;
+    bad[f.instance_id[i]] += std::abs(double(ref[i]) - double(f.gt_depth[i])) > tolerance;
   }
   std::ostringstream s;
   for (std::size_t id = 1; id < bad.size(); ++id)
@@ -188,11 +188,12 @@ TEST_P(ShippedScene, EmbreeDepthAgreesWithRasterizedDepth) {
   for (CastStrategy strategy : {CastStrategy::kInstanced, CastStrategy::kFlattened}) {
     SequenceRenderer renderer(spec, {0, strategy});
     for (int index : frames) {
+      // gt_depth is the caster's own depth, before any sensor noise the scene asks for.
       const Frame f = renderer.render(index);
       const std::vector<float> ref =
           raster.render(renderer.world(), spec.frame_time(index), f.world_from_camera);
-      ASSERT_EQ(ref.size(), f.depth.size());
-      const Agreement a = compare(f.depth, ref, kTolerance);
+      ASSERT_EQ(ref.size(), f.gt_depth.size());
+      const Agreement a = compare(f.gt_depth, ref, kTolerance);
 
       std::ostringstream line;
       line << std::fixed << std::setprecision(4) << name << " frame " << index << " ("
