@@ -1,5 +1,6 @@
 /// kinsim bench render: frames per second of the virtual Kinect (writers excluded), beside
-/// Embree's bare rtcIntersect16 tile loop on the same committed scene, the practical limit.
+/// Embree's bare rtcIntersect16 tile loop on the same committed scene, the practical limit,
+/// and with the noise model on (fps_noise).
 
 #include <embree3/rtcore.h>
 
@@ -15,6 +16,7 @@
 #include "common/stopwatch.hpp"
 #include "harness/bench.hpp"
 #include "harness/command.hpp"
+#include "render/noise/noise_config_json.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 
 namespace kinsim::cli {
@@ -62,29 +64,43 @@ void embree_tile_loop(RTCScene scene, const SensorModel& s, const Eigen::Isometr
 }
 
 struct Timing {
-  double ms = 0, embree_ms = 0;
+  double ms = 0, embree_ms = 0, noise_ms = 0;
 };
 
-Timing time_strategy(const SceneSpec& spec, CastStrategy strategy, int threads, int frames) {
-  SequenceRenderer renderer(spec, RenderOptions{threads, strategy});
-  std::vector<double> ours, bare;
+/// The clean sensor (noise: none) beside Embree's bare loop, then the same scene with noise.
+Timing time_strategy(const SceneSpec& spec, const NoiseConfig& noise, CastStrategy strategy,
+                     int threads, int frames) {
+  SceneSpec clean = spec;
+  clean.noise = NoiseConfig{};
+  std::vector<double> ours, bare, noisy;
   std::vector<float> depth;
   Frame f;
   const int warmup = 3;
-  for (int i = 0; i < warmup + frames; ++i) {
-    const int index = i % spec.frames;
-    Stopwatch sw;
-    renderer.render(index, f);
-    const double ms = sw.millis();
-    // The bare loop traces the scene exactly as committed for this frame.
-    const double t = spec.frame_time(index);
-    sw.restart();
-    embree_tile_loop(static_cast<RTCScene>(renderer.caster().embree_scene()), spec.sensor,
-                     renderer.world().camera_at(t), threads, depth);
-    const double bare_ms = sw.millis();
-    if (i >= warmup) ours.push_back(ms), bare.push_back(bare_ms);
+  {  // one Embree scene at a time
+    SequenceRenderer renderer(clean, RenderOptions{threads, strategy});
+    for (int i = 0; i < warmup + frames; ++i) {
+      const int index = i % spec.frames;
+      Stopwatch sw;
+      renderer.render(index, f);
+      const double ms = sw.millis();
+      // The bare loop traces the scene exactly as committed for this frame.
+      const double t = spec.frame_time(index);
+      sw.restart();
+      embree_tile_loop(static_cast<RTCScene>(renderer.caster().embree_scene()), spec.sensor,
+                       renderer.world().camera_at(t), threads, depth);
+      const double bare_ms = sw.millis();
+      if (i >= warmup) ours.push_back(ms), bare.push_back(bare_ms);
+    }
   }
-  return {median(ours), median(bare)};
+  SceneSpec with_noise = spec;
+  with_noise.noise = noise;
+  SequenceRenderer noisy_renderer(with_noise, RenderOptions{threads, strategy});
+  for (int i = 0; i < warmup + frames; ++i) {
+    Stopwatch sw;
+    noisy_renderer.render(i % spec.frames, f);
+    if (i >= warmup) noisy.push_back(sw.millis());
+  }
+  return {median(ours), median(bare), median(noisy)};
 }
 
 }  // namespace
@@ -94,31 +110,40 @@ nlohmann::json bench_render(const BenchOptions& o) {
   std::vector<std::string> sensors = o.sensor.empty()
                                          ? std::vector<std::string>{"kinect-vga", "kinect-qvga"}
                                          : std::vector<std::string>{o.sensor};
-  std::printf("%-12s %-10s %9s %9s %11s %11s %7s\n", "sensor", "strategy", "ms/frame", "fps",
-              "embree ms", "embree fps", "ratio");
+  std::printf("%-12s %-10s %9s %9s %11s %11s %7s %9s\n", "sensor", "strategy", "ms/frame", "fps",
+              "embree ms", "embree fps", "ratio", "fps_noise");
   for (const std::string& name : sensors) {
     SceneOptions scene_opts = o.scene;
     scene_opts.sensor = name;
     const SceneSpec spec = scene_opts.load();
+    // fps_noise uses the scene's own noise model, or the kinect preset for a noise-free scene.
+    const NoiseConfig noise = spec.noise.enabled() ? spec.noise : *NoiseConfig::preset("kinect");
     nlohmann::json per;
     double best_fps = 0;
     for (CastStrategy s : {CastStrategy::kInstanced, CastStrategy::kFlattened}) {
-      const Timing t = time_strategy(spec, s, o.threads, o.frames);
-      const double fps = 1000.0 / t.ms, efps = 1000.0 / t.embree_ms;
-      std::printf("%-12s %-10s %9.2f %9.1f %11.2f %11.1f %7.2f\n", name.c_str(),
-                  cast_strategy_name(s), t.ms, fps, t.embree_ms, efps, fps / efps);
-      per["strategies"][cast_strategy_name(s)] = {{"fps", fps}, {"ms_per_frame", t.ms},
-                                                  {"embree_fps", efps}, {"embree_ms_per_frame", t.embree_ms},
-                                                  {"ratio", fps / efps}};
+      const Timing t = time_strategy(spec, noise, s, o.threads, o.frames);
+      const double fps = 1000.0 / t.ms, efps = 1000.0 / t.embree_ms, nfps = 1000.0 / t.noise_ms;
+      std::printf("%-12s %-10s %9.2f %9.1f %11.2f %11.1f %7.2f %9.1f\n", name.c_str(),
+                  cast_strategy_name(s), t.ms, fps, t.embree_ms, efps, fps / efps, nfps);
+      per["strategies"][cast_strategy_name(s)] = {{"fps", fps},
+                                                  {"ms_per_frame", t.ms},
+                                                  {"embree_fps", efps},
+                                                  {"embree_ms_per_frame", t.embree_ms},
+                                                  {"ratio", fps / efps},
+                                                  {"fps_noise", nfps},
+                                                  {"ms_per_frame_noise", t.noise_ms}};
       if (fps > best_fps) {
         best_fps = fps;
         per["fps"] = fps;
         per["ms_per_frame"] = t.ms;
         per["embree_fps"] = efps;
         per["ratio"] = fps / efps;
+        per["fps_noise"] = nfps;
+        per["ms_per_frame_noise"] = t.noise_ms;
         per["strategy"] = cast_strategy_name(s);
       }
     }
+    per["noise"] = noise_config_json(noise);
     per["frames_timed"] = o.frames;
     per["threads"] = resolve_threads(o.threads);
     per["scene"] = spec.file;

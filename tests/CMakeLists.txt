@@ -31,6 +31,10 @@ endif()
 if(TARGET kinsim_harness_tests)
   add_dependencies(kinsim_harness_tests kinsim)
 endif()
+kinsim_test_folder(kinsim_noise_tests noise kinsim::render)
+if(TARGET kinsim_noise_tests)
+  add_dependencies(kinsim_noise_tests kinsim)
+endif()
 add_subdirectory(reference)
 
 # The installed CMake package, used by a separate project (examples/).

@@ -15,10 +15,11 @@ enum class NoiseStream : std::uint8_t {
   kLateral = 1,
   kAxial = 2,
   kGrazing = 3,
-};
+};  // below CounterRng::kStreams
 
-/// SplitMix64's finalizer (Steele, Lea & Flood 2014): a bijection on 64 bits whose outputs pass
-/// BigCrush for consecutive inputs, the counter-based use here.
+/// SplitMix64's output mix (Steele, Lea & Flood 2014, "Fast splittable pseudorandom number
+/// generators"): a bijection on 64 bits with full avalanche, used here as a counter-based
+/// generator on packed keys.
 inline std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -28,12 +29,16 @@ inline std::uint64_t splitmix64(std::uint64_t x) {
 
 class CounterRng {
  public:
-  CounterRng(std::uint64_t seed, std::uint64_t frame)
-      : key_(splitmix64(splitmix64(seed) ^ (frame * 0xD1B54A32D192ED03ull))) {}
+  /// Each stream of each frame of each seed gets its own SplitMix64 sequence; a pixel's draw is
+  /// that sequence's element at the pixel's index.
+  CounterRng(std::uint64_t seed, std::uint64_t frame) {
+    const std::uint64_t key = splitmix64(splitmix64(seed) ^ (frame * 0xD1B54A32D192ED03ull));
+    for (std::uint64_t s = 0; s < kStreams; ++s) stream_key_[s] = splitmix64(key ^ (s << 56));
+  }
 
   /// 64 random bits for (pixel, stream).
   std::uint64_t bits(std::uint64_t pixel, NoiseStream stream) const {
-    return splitmix64(key_ ^ splitmix64((pixel << 8) | std::uint64_t(stream)));
+    return splitmix64(stream_key_[std::size_t(stream)] + pixel * 0x9E3779B97F4A7C15ull);
   }
 
   /// Uniform in [0, 1).
@@ -41,26 +46,33 @@ class CounterRng {
     return float(bits(pixel, stream) >> 40) * 0x1p-24f;
   }
 
-  /// Two independent standard normal deviates (Box-Muller on the two halves of one draw).
-  Eigen::Vector2f gaussian2(std::uint64_t pixel, NoiseStream stream) const {
-    const std::uint64_t b = bits(pixel, stream);
-    const float u1 = (float(b >> 40) + 1.0f) * 0x1p-24f;  // (0, 1]: log stays finite
-    const float u2 = float((b >> 8) & 0xFFFFFF) * 0x1p-24f;
-    const float r = std::sqrt(-2.0f * std::log(u1));
-    const float a = 6.2831853f * u2;
-    return {r * std::cos(a), r * std::sin(a)};
-  }
+ private:
+  static constexpr std::uint64_t kStreams = 4;
+  std::uint64_t stream_key_[kStreams];
+};
 
-  /// One standard normal deviate.
-  float gaussian(std::uint64_t pixel, NoiseStream stream) const {
-    const std::uint64_t b = bits(pixel, stream);
-    const float u1 = (float(b >> 40) + 1.0f) * 0x1p-24f;
-    const float u2 = float((b >> 8) & 0xFFFFFF) * 0x1p-24f;
-    return std::sqrt(-2.0f * std::log(u1)) * std::cos(6.2831853f * u2);
+/// Standard normal pairs for a run of consecutive pixels of one stream — a row — by
+/// Box-Muller on the run's uniforms through Eigen's SIMD log, sin and cos: several times faster
+/// than pixel by pixel. A pixel's values depend on its key and on its position in the run
+/// (SIMD body or scalar tail), so runs are always whole rows, as they are for any thread count.
+class GaussianRow {
+ public:
+  void fill(const CounterRng& rng, std::uint64_t first_pixel, int count, NoiseStream stream) {
+    u1_.resize(count), u2_.resize(count);
+    for (int k = 0; k < count; ++k) {
+      const std::uint64_t b = rng.bits(first_pixel + std::uint64_t(k), stream);
+      u1_[k] = (float(b >> 40) + 1.0f) * 0x1p-24f;  // (0, 1]: log stays finite
+      u2_[k] = float((b >> 8) & 0xFFFFFF) * (0x1p-24f * 6.2831853f);
+    }
+    radius_ = (-2.0f * u1_.log()).sqrt();
+    x_ = radius_ * u2_.cos();
+    y_ = radius_ * u2_.sin();
   }
+  float x(int k) const { return x_[k]; }
+  float y(int k) const { return y_[k]; }
 
  private:
-  std::uint64_t key_;
+  Eigen::ArrayXf u1_, u2_, radius_, x_, y_;
 };
 
 }  // namespace kinsim

@@ -11,17 +11,24 @@ namespace {
 
 constexpr double kDeg = M_PI / 180;
 
-/// Whether the hit `p` with inverse depth `inv_p` lies on the tangent plane (n, n_dot_c) of
-/// another pixel's hit, to within `tolerance`: fb * |n . (p - c)| / z_p <= jump_px * |n . c|,
-/// the disparity difference between p and the plane along p's ray (exact for planes).
-inline bool on_plane(const Eigen::Vector3f& n, float n_dot_c, const Eigen::Vector3f& p,
-                     float inv_p, float tolerance) {
-  return std::abs(n.dot(p) - n_dot_c) * inv_p <= tolerance * std::abs(n_dot_c);
+/// Whether hit p lies on the tangent plane {x : n . x = offset} of another pixel's hit: the
+/// disparity between p and the plane along p's ray is fb * |n . p - offset| / (z_p * |offset|),
+/// compared here without a division (`tolerance` = jump_px / fb). Exact for planes.
+inline bool on_plane(const Eigen::Vector3f& n, float offset, const Eigen::Vector3f& p,
+                     float tolerance) {
+  return std::abs(n.dot(p) - offset) <= tolerance * std::abs(offset) * p.z();
 }
 
 }  // namespace
 
+Dropouts::Dropouts(DropoutConfig config)
+    : config_(config),
+      grazing_from_(config.grazing_deg >= 90
+                        ? -1.0f
+                        : float(std::cos((config.grazing_deg - config.grazing_ramp_deg) * kDeg))) {}
+
 int Dropouts::window_radius(double factor) const {
+  if (!(config_.min_consistent > 0)) return 0;
   return int(std::lround((config_.window_px - 1) / 2.0 / factor));
 }
 
@@ -32,107 +39,152 @@ double Dropouts::grazing_probability(double theta) const {
   return std::clamp((theta - (limit - ramp)) / (2 * ramp), 0.0, 1.0);
 }
 
-void Dropouts::find_rough(const Frame& frame, float tolerance, int radius, int threads) const {
+namespace {
+
+/// Bits [first, first + count) of a row of 64-bit words, count <= 63.
+inline std::uint64_t bits_at(const std::uint64_t* row, int first, int count) {
+  const int k = first >> 6, shift = first & 63;
+  std::uint64_t b = row[k] >> shift;
+  if (shift + count > 64) b |= row[k + 1] << (64 - shift);
+  return b & ((std::uint64_t(1) << count) - 1);
+}
+
+/// Bit u of the result is bit u - 1 of `row` (one column to the right).
+inline std::uint64_t shifted_right(const std::uint64_t* row, int k) {
+  return (row[k] << 1) | (k > 0 ? row[k - 1] >> 63 : 0);
+}
+
+}  // namespace
+
+/// The matcher's window fails where too little of it lies on the centre pixel's surface. "On
+/// the surface" is connectivity: adjacent pixels belong together when each lies on the other's
+/// tangent plane within jump_px of disparity — true along slopes and creases, false across a
+/// depth jump or into a hole — and a window pixel counts when a 4-connected path inside the
+/// window joins it to the centre. A window without a rough pixel (invalid, or cut from a
+/// neighbour) is whole, so only windows near rough pixels are searched. Links, rough pixels and
+/// their neighbourhoods are kept as bit rows, 64 pixels a word.
+void Dropouts::prepare_window_test(const Frame& frame, const MatchingScale& matching,
+                                   int threads) const {
   const int W = frame.width(), H = frame.height();
-  const std::size_t n = frame.size();
-  inv_depth_.resize(n);
-  rough_.resize(n);
-  counts_.resize(n);
+  width_ = W, height_ = H;
+  radius_ = config_.enabled ? window_radius(matching.factor) : 0;
+  if (radius_ <= 0) return;
+  const int radius = radius_;
+  const float tolerance = float(config_.jump_px / matching.fb);
   const auto& P = frame.points;
   const auto& N = frame.normals;
-  parallel_for_chunks(n, threads, 8192, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {
-      const float z = P[i].z();
-      inv_depth_[i] = std::isfinite(z) && z > 0 ? 1.0f / z : 0.0f;
-    }
-  });
-  // Bit 0: invalid; bit 1: off the surface of the right neighbour; bit 2: of the one below.
-  auto jump = [&](std::size_t a, std::size_t c) {
-    const bool va = inv_depth_[a] > 0, vc = inv_depth_[c] > 0;
-    if (va != vc) return true;
-    if (!va) return false;
-    return !on_plane(N[a], N[a].dot(P[a]), P[c], inv_depth_[c], tolerance) ||
-           !on_plane(N[c], N[c].dot(P[c]), P[a], inv_depth_[a], tolerance);
-  };
-  parallel_for(std::size_t(H), threads, [&](std::size_t v) {
-    for (int u = 0; u < W; ++u) {
-      const std::size_t i = v * std::size_t(W) + std::size_t(u);
-      std::uint8_t bits = inv_depth_[i] > 0 ? 0 : 1;
-      if (u + 1 < W && jump(i, i + 1)) bits |= 2;
-      if (int(v) + 1 < H && jump(i, i + std::size_t(W))) bits |= 4;
-      rough_[i] = bits;
-    }
-  });
-  // Rough pixels in [u - radius, u + radius] of each row, by a running sum.
+  const int words = words_ = (W + 63) / 64 + 1;  // a spare word: bits_at may read past the last
+  const std::size_t bit_rows = std::size_t(H) * std::size_t(words);
+  valid_.assign(bit_rows, 0);
+  right_.assign(bit_rows, 0);
+  down_.assign(bit_rows, 0);
+  near_rough_.assign(bit_rows, 0);
   parallel_for(std::size_t(H), threads, [&](std::size_t v) {
     const std::size_t row = v * std::size_t(W);
-    auto is_rough = [&](int u) -> int {
-      if (u < 0 || u >= W) return 0;
-      const std::size_t i = row + std::size_t(u);
-      return (rough_[i] & 7) != 0 || (u > 0 && (rough_[i - 1] & 2)) ||
-             (v > 0 && (rough_[i - std::size_t(W)] & 4));
+    auto joined = [&](std::size_t a, std::size_t c) {
+      return P[c].z() > 0 && on_plane(N[a], N[a].dot(P[a]), P[c], tolerance) &&
+             on_plane(N[c], N[c].dot(P[c]), P[a], tolerance);
     };
-    int sum = 0;
-    for (int u = -radius; u < radius; ++u) sum += is_rough(u);
+    std::uint64_t* va = &valid_[v * std::size_t(words)];
+    std::uint64_t* ri = &right_[v * std::size_t(words)];
+    std::uint64_t* dn = &down_[v * std::size_t(words)];
     for (int u = 0; u < W; ++u) {
-      sum += is_rough(u + radius);
-      counts_[row + std::size_t(u)] = std::uint16_t(sum);
-      sum -= is_rough(u - radius);
+      const std::size_t i = row + std::size_t(u);
+      if (!(P[i].z() > 0)) continue;
+      const std::uint64_t bit = std::uint64_t(1) << (u & 63);
+      va[u >> 6] |= bit;
+      if (u + 1 < W && joined(i, i + 1)) ri[u >> 6] |= bit;
+      if (int(v) + 1 < H && joined(i, i + std::size_t(W))) dn[u >> 6] |= bit;
     }
   });
-}
-
-bool Dropouts::window_matches(const Frame& frame, int u, int v, float tolerance,
-                              int radius) const {
-  const int W = frame.width(), H = frame.height();
-  const std::size_t c = std::size_t(v) * std::size_t(W) + std::size_t(u);
-  const Eigen::Vector3f& n = frame.normals[c];
-  const float n_dot_c = n.dot(frame.points[c]);
-  int total = 0, consistent = 0;
-  for (int y = std::max(0, v - radius); y <= std::min(H - 1, v + radius); ++y) {
-    const int x0 = std::max(0, u - radius), x1 = std::min(W - 1, u + radius);
-    total += x1 - x0 + 1;
-    for (std::size_t j = std::size_t(y) * std::size_t(W) + std::size_t(x0),
-                     end = j + std::size_t(x1 - x0) + 1;
-         j < end; ++j)
-      consistent +=
-          inv_depth_[j] > 0 && on_plane(n, n_dot_c, frame.points[j], inv_depth_[j], tolerance);
-  }
-  return consistent >= config_.min_consistent * total;
-}
-
-void Dropouts::apply(Frame& frame, const MatchingScale& matching, const CounterRng& rng,
-                     int threads) const {
-  if (!config_.enabled) return;
-  const int W = frame.width(), H = frame.height();
-  const int radius = config_.min_consistent > 0 ? window_radius(matching.factor) : 0;
-  const float tolerance = float(config_.jump_px / matching.fb);
-  if (radius > 0) find_rough(frame, tolerance, radius, threads);
-  const float min_range = float(frame.sensor.min_range), max_range = float(frame.sensor.max_range);
-  const bool grazing = config_.grazing_deg < 90;
-  const float grazing_from = float(std::cos((config_.grazing_deg - config_.grazing_ramp_deg) * kDeg));
+  // Rough pixels, widened by the radius along the row (window_failures_in_row widens them
+  // across rows).
   parallel_for(std::size_t(H), threads, [&](std::size_t v) {
-    for (int u = 0; u < W; ++u) {
-      const std::size_t i = v * std::size_t(W) + std::size_t(u);
-      const float z = frame.depth[i];
-      if (!std::isfinite(z)) continue;
-      bool lost = config_.range && (z < min_range || z > max_range);
-      if (!lost && grazing) {
-        const float c = cos_incidence(frame.normals[i], frame.points[i]);
-        if (c < grazing_from) {  // inside the ramp: the rare case pays for acos
-          const double p = grazing_probability(std::acos(double(c)));
-          lost = p >= 1.0 || rng.uniform(i, NoiseStream::kGrazing) < p;
-        }
-      }
-      if (!lost && radius > 0) {
-        int rough = 0;
-        for (int y = std::max(0, int(v) - radius); y <= std::min(H - 1, int(v) + radius); ++y)
-          rough += counts_[std::size_t(y) * std::size_t(W) + std::size_t(u)];
-        lost = rough > 0 && !window_matches(frame, u, int(v), tolerance, radius);
-      }
-      if (lost) frame.depth[i] = Frame::kInvalid;
+    thread_local std::vector<std::uint64_t> rough;
+    rough.assign(std::size_t(words), 0);
+    const std::uint64_t* va = &valid_[v * std::size_t(words)];
+    const std::uint64_t* ri = &right_[v * std::size_t(words)];
+    const std::uint64_t* dn = &down_[v * std::size_t(words)];
+    const std::uint64_t* up = v > 0 ? &down_[(v - 1) * std::size_t(words)] : nullptr;
+    for (int k = 0; k < words; ++k) {
+      const int lo = 64 * k;
+      std::uint64_t inside = 0;  // columns 0..W-1 of this word
+      if (lo < W) inside = W - lo >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << (W - lo)) - 1;
+      std::uint64_t not_right_edge = inside, not_left_edge = inside;
+      if (lo <= W - 1 && W - 1 < lo + 64) not_right_edge &= ~(std::uint64_t(1) << (W - 1 - lo));
+      if (k == 0) not_left_edge &= ~std::uint64_t(1);
+      std::uint64_t r = ~va[k] & inside;
+      r |= ~ri[k] & not_right_edge;                // cut from the right neighbour
+      r |= ~shifted_right(ri, k) & not_left_edge;  // cut from the left neighbour
+      if (int(v) + 1 < H) r |= ~dn[k] & inside;    // from the one below
+      if (up) r |= ~up[k] & inside;                // from the one above
+      rough[std::size_t(k)] = r;
+    }
+    std::uint64_t* out = &near_rough_[v * std::size_t(words)];
+    for (int k = 0; k < words; ++k) {
+      std::uint64_t d = rough[std::size_t(k)];
+      const std::uint64_t prev = k > 0 ? rough[std::size_t(k - 1)] : 0;
+      const std::uint64_t next = k + 1 < words ? rough[std::size_t(k + 1)] : 0;
+      for (int s = 1; s <= radius; ++s)
+        d |= (rough[std::size_t(k)] << s) | (prev >> (64 - s)) | (rough[std::size_t(k)] >> s) |
+             (next << (64 - s));
+      out[k] = d;
     }
   });
+}
+
+void Dropouts::window_failures_in_row(int v, std::uint8_t* failed) const {
+  std::fill(failed, failed + width_, std::uint8_t(0));
+  if (radius_ <= 0) return;
+  const int y0 = std::max(0, v - radius_), y1 = std::min(height_ - 1, v + radius_);
+  for (int k = 0; k < words_; ++k) {
+    std::uint64_t candidates = 0;
+    for (int y = y0; y <= y1; ++y)
+      candidates |= near_rough_[std::size_t(y) * std::size_t(words_) + std::size_t(k)];
+    candidates &= valid_[std::size_t(v) * std::size_t(words_) + std::size_t(k)];
+    while (candidates) {
+      const int u = 64 * k + __builtin_ctzll(candidates);
+      candidates &= candidates - 1;
+      failed[u] = !window_matches(u, v);
+    }
+  }
+}
+
+/// Flood fill of the window from its centre over the links, on one 64-bit mask per row.
+bool Dropouts::window_matches(int u, int v) const {
+  const int W = width_, H = height_, words = words_, radius = radius_;
+  const int x0 = std::max(0, u - radius), x1 = std::min(W - 1, u + radius);
+  const int y0 = std::max(0, v - radius), y1 = std::min(H - 1, v + radius);
+  const int rows = y1 - y0 + 1, cols = x1 - x0 + 1;
+  std::uint64_t valid[64], right[64], down[64], reached[64];
+  for (int r = 0; r < rows; ++r) {
+    const std::size_t row = std::size_t(y0 + r) * std::size_t(words);
+    valid[r] = bits_at(&valid_[row], x0, cols);
+    right[r] = bits_at(&right_[row], x0, cols) & ~(std::uint64_t(1) << (cols - 1));  // stay inside
+    down[r] = r + 1 < rows ? bits_at(&down_[row], x0, cols) : 0;
+    reached[r] = 0;
+  }
+  reached[v - y0] = std::uint64_t(1) << (u - x0);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int pass = 0; pass < 2; ++pass) {  // sweep down, then up
+      for (int step = 0; step < rows; ++step) {
+        const int r = pass == 0 ? step : rows - 1 - step;
+        std::uint64_t m = reached[r];
+        if (r > 0) m |= reached[r - 1] & down[r - 1];
+        if (r + 1 < rows) m |= reached[r + 1] & down[r];
+        for (std::uint64_t before = 0; m != before;) {  // along the row
+          before = m;
+          m |= ((m & right[r]) << 1) | ((m >> 1) & right[r]);
+        }
+        m &= valid[r];
+        if (m != reached[r]) reached[r] = m, changed = true;
+      }
+    }
+  }
+  int joined = 0;
+  for (int r = 0; r < rows; ++r) joined += __builtin_popcountll(reached[r]);
+  return joined >= config_.min_consistent * rows * cols;
 }
 
 }  // namespace kinsim

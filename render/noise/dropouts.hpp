@@ -16,32 +16,47 @@ namespace kinsim {
 
 class Dropouts {
  public:
-  explicit Dropouts(DropoutConfig config) : config_(config) {}
+  explicit Dropouts(DropoutConfig config);
+
+  bool enabled() const { return config_.enabled; }
+
+  /// Prepares the correlation window test for the frame: links between neighbours, and where
+  /// windows can fail. Reads the geometry the matcher sees — frame.points (the sampled hits, NaN
+  /// in shadows) and frame.normals — not the depth noise. Not thread-safe: keeps its buffers.
+  void prepare_window_test(const Frame& frame, const MatchingScale& matching, int threads) const;
+  /// failed[u] = 1 where the window around pixel (u, v) fails, for the prepared frame; safe to
+  /// call for different rows at once.
+  void window_failures_in_row(int v, std::uint8_t* failed) const;
+
+  /// Half-width of the correlation window in pixels of a stream `factor` times coarser than
+  /// the matching resolution; 0 when the window test is off.
+  int window_radius(double factor) const;
 
   /// Probability of no return at incidence theta (rad).
   double grazing_probability(double theta) const;
 
-  /// Invalidates frame.depth where a return is lost. The window and grazing tests read the
-  /// geometry the matcher sees — frame.points (the sampled hits, NaN in shadows) and
-  /// frame.normals — so they do not depend on the depth noise; the range test reads the
-  /// final depth. Not thread-safe: keeps its buffers between calls.
-  void apply(Frame& frame, const MatchingScale& matching, const CounterRng& rng,
-             int threads) const;
+  /// Whether the pixel's return is lost to grazing incidence (cos theta given).
+  bool grazing_lost(float cos_theta, const CounterRng& rng, std::size_t pixel) const {
+    if (!(cos_theta < grazing_from_)) return false;  // the common case: no acos
+    const double p = grazing_probability(std::acos(double(cos_theta)));
+    return p >= 1.0 || rng.uniform(pixel, NoiseStream::kGrazing) < p;
+  }
 
-  /// Half-width of the correlation window in pixels of a stream `factor` times coarser than
-  /// the matching resolution.
-  int window_radius(double factor) const;
+  /// Whether a reported depth falls outside the sensor's range.
+  bool out_of_range(float z, const SensorModel& s) const {
+    return config_.range && (z < float(s.min_range) || z > float(s.max_range));
+  }
 
  private:
-  /// Fills inv_depth_, rough_ and counts_: where a window can fail at all.
-  void find_rough(const Frame& frame, float tolerance, int radius, int threads) const;
-  /// Whether the window around valid pixel (u, v) is consistent enough to match.
-  bool window_matches(const Frame& frame, int u, int v, float tolerance, int radius) const;
+  /// Whether enough of the window around valid pixel (u, v) is joined to it to match.
+  bool window_matches(int u, int v) const;
 
   DropoutConfig config_;
-  mutable std::vector<float> inv_depth_;       ///< 1 / z of the geometry, 0 where invalid
-  mutable std::vector<std::uint8_t> rough_;    ///< invalid, or off a neighbour's surface
-  mutable std::vector<std::uint16_t> counts_;  ///< rough pixels in each row window
+  float grazing_from_;  ///< cos of the angle where the grazing ramp starts; -1 when off
+  mutable int width_ = 0, height_ = 0, radius_ = 0, words_ = 0;  ///< of the prepared frame
+  /// Bit rows, 64 pixels a word: valid; joined to the right neighbour; joined to the one
+  /// below; within the radius of a rough pixel along the row.
+  mutable std::vector<std::uint64_t> valid_, right_, down_, near_rough_;
 };
 
 }  // namespace kinsim

@@ -27,11 +27,11 @@ class LateralJitter {
 
  private:
   void draw_jitter(const Frame& frame, const CounterRng& rng, int threads) const;
-  void resample(Frame& frame, int threads) const;
+  void resample(Frame& frame, const CounterRng& rng, int threads) const;
 
   LateralJitterConfig config_;
   int matching_width_;
-  mutable std::vector<Eigen::Vector2f> jitter_;  ///< (du, dv) per pixel
+  mutable std::vector<Eigen::Vector2f> jitter_;  ///< (du, dv) per pixel, for the recast
   mutable Frame sampled_;                        ///< the jittered frame, swapped in
 };
 

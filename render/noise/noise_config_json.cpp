@@ -21,13 +21,11 @@ nlohmann::json noise_config_json(const NoiseConfig& c) {
   j["quantization"] = {{"enabled", c.quantization.enabled},
                        {"steps_per_px", c.quantization.steps_per_px},
                        {"depth_unit", c.quantization.depth_unit}};
-  j["dropout"] = {{"enabled", c.dropout.enabled},
-                  {"range", c.dropout.range},
-                  {"grazing_deg", c.dropout.grazing_deg},
-                  {"grazing_ramp_deg", c.dropout.grazing_ramp_deg},
-                  {"window_px", c.dropout.window_px},
-                  {"min_consistent", c.dropout.min_consistent},
-                  {"jump_px", c.dropout.jump_px}};
+  j["dropout"] = {
+      {"enabled", c.dropout.enabled},         {"range", c.dropout.range},
+      {"grazing_deg", c.dropout.grazing_deg}, {"grazing_ramp_deg", c.dropout.grazing_ramp_deg},
+      {"window_px", c.dropout.window_px},     {"min_consistent", c.dropout.min_consistent},
+      {"jump_px", c.dropout.jump_px}};
   return j;
 }
 

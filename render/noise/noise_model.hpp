@@ -34,9 +34,8 @@ class NoiseModel {
   const NoiseConfig& config() const { return config_; }
 
  private:
-  /// points = ray(u, v) * depth, so the organized cloud stays a pinhole image; normals NaN
-  /// where there is no return.
-  void finish(Frame& frame, int threads) const;
+  void per_pixel_stages(Frame& frame, const MatchingScale& matching, const CounterRng& rng,
+                        int threads) const;
 
   NoiseConfig config_;
   LateralJitter lateral_;
@@ -45,6 +44,7 @@ class NoiseModel {
   DisparityQuantizer quantizer_;
   Dropouts dropouts_;
   mutable RayTable rays_;
+  mutable DisparityQuantizer::Levels levels_;
 };
 
 }  // namespace kinsim

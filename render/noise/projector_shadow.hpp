@@ -4,9 +4,6 @@
 /// `baseline` m along +x of the camera, shadows fall beside the left edges of foreground
 /// objects, f * b * (1/z_near - 1/z_far) px wide.
 
-#include <cstdint>
-#include <vector>
-
 #include <Eigen/Core>
 
 #include "render/cast/caster.hpp"
@@ -21,13 +18,11 @@ class ProjectorShadow {
 
   /// Invalidates depth and points of every pixel whose hit (frame.points, optical frame) the
   /// projector does not see: a surface facing away from it, or anything on the segment from
-  /// the hit to the projector (one occlusion ray per pixel, 16-ray packets). Not thread-safe.
+  /// the hit to the projector (one occlusion ray per pixel, in 16-ray packets over 4x4 tiles).
   void apply(Frame& frame, const Caster& caster) const;
 
  private:
   ProjectorShadowConfig config_;
-  mutable std::vector<Eigen::Vector3f> from_, to_;  ///< world frame
-  mutable std::vector<std::uint8_t> trace_, blocked_;
 };
 
 }  // namespace kinsim

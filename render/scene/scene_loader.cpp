@@ -14,12 +14,18 @@ namespace kinsim {
 
 const char* shape_type_name(ShapeSpec::Type type) {
   switch (type) {
-    case ShapeSpec::Type::kPlane: return "plane";
-    case ShapeSpec::Type::kBox: return "box";
-    case ShapeSpec::Type::kSphere: return "sphere";
-    case ShapeSpec::Type::kCylinder: return "cylinder";
-    case ShapeSpec::Type::kCone: return "cone";
-    case ShapeSpec::Type::kTorus: return "torus";
+    case ShapeSpec::Type::kPlane:
+      return "plane";
+    case ShapeSpec::Type::kBox:
+      return "box";
+    case ShapeSpec::Type::kSphere:
+      return "sphere";
+    case ShapeSpec::Type::kCylinder:
+      return "cylinder";
+    case ShapeSpec::Type::kCone:
+      return "cone";
+    case ShapeSpec::Type::kTorus:
+      return "torus";
   }
   return "?";
 }
@@ -98,7 +104,8 @@ class Reader {
   bool boolean(const YAML::Node& node, const std::string& what) const {
     bool v;
     if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v))
-      fail(node, what + " must be true or false, got '" + (node.IsScalar() ? node.Scalar() : "") + "'");
+      fail(node,
+           what + " must be true or false, got '" + (node.IsScalar() ? node.Scalar() : "") + "'");
     return v;
   }
   std::string string(const YAML::Node& node, const std::string& what) const {
@@ -144,8 +151,9 @@ class SceneParser {
 
   SceneSpec parse(const YAML::Node& root) {
     if (!root.IsDefined() || root.IsNull()) in_.fail_at(0, "empty scene file");
-    in_.check_keys(root, "the scene",
-                   {"description", "sensor", "seed", "frames", "fps", "noise", "camera", "objects"});
+    in_.check_keys(
+        root, "the scene",
+        {"description", "sensor", "seed", "frames", "fps", "noise", "camera", "objects"});
     if (root["sensor"]) spec_.sensor = sensor(root["sensor"]);
     if (root["seed"]) {
       const long long seed = in_.integer(root["seed"], "seed");
@@ -159,8 +167,10 @@ class SceneParser {
     }
     if (root["fps"]) spec_.fps = in_.positive(root["fps"], "fps");
     if (root["noise"]) spec_.noise = noise(root["noise"]);
-    if (root["camera"]) spec_.camera = camera(root["camera"]);
-    else spec_.camera.trajectory = Trajectory(look_at_pose({0, 0, 1}, {1, 0, 1}, {0, 0, 1}));
+    if (root["camera"])
+      spec_.camera = camera(root["camera"]);
+    else
+      spec_.camera.trajectory = Trajectory(look_at_pose({0, 0, 1}, {1, 0, 1}, {0, 0, 1}));
     if (root["objects"]) {
       const YAML::Node objs = root["objects"];
       if (objs.IsNull()) return spec_;
@@ -174,11 +184,14 @@ class SceneParser {
   SensorModel sensor(const YAML::Node& node) {
     if (node.IsScalar()) {
       auto preset = SensorModel::preset(node.Scalar());
-      if (!preset) in_.fail(node, "unknown sensor '" + node.Scalar() + "' (expected kinect-vga, kinect-qvga or a mapping)");
+      if (!preset)
+        in_.fail(node, "unknown sensor '" + node.Scalar() +
+                           "' (expected kinect-vga, kinect-qvga or a mapping)");
       return *preset;
     }
-    in_.check_keys(node, "sensor", {"preset", "width", "height", "fx", "fy", "cx", "cy",
-                                    "baseline", "min_range", "max_range"});
+    in_.check_keys(node, "sensor",
+                   {"preset", "width", "height", "fx", "fy", "cx", "cy", "baseline", "min_range",
+                    "max_range"});
     SensorModel s = SensorModel::kinect_vga();
     if (node["preset"]) s = sensor(node["preset"]);
     s.name = "custom";
@@ -188,7 +201,9 @@ class SceneParser {
     auto set_int = [&](const char* key, int& v) {
       if (!node[key]) return;
       const long long x = in_.integer(node[key], std::string("sensor.") + key);
-      if (x <= 0 || x > 16384) in_.fail(node[key], std::string("sensor.") + key + " must be in 1..16384, got " + node[key].Scalar());
+      if (x <= 0 || x > 16384)
+        in_.fail(node[key],
+                 std::string("sensor.") + key + " must be in 1..16384, got " + node[key].Scalar());
       v = static_cast<int>(x);
     };
     set_int("width", s.width);
@@ -215,18 +230,19 @@ class SceneParser {
       if (!preset) in_.fail(node, "unknown noise model '" + model + "' (expected none or kinect)");
       return *preset;
     }
-    in_.check_keys(node, "noise", {"model", "matching_width", "shadow", "lateral", "axial",
-                                   "quantization", "dropout"});
+    in_.check_keys(
+        node, "noise",
+        {"model", "matching_width", "shadow", "lateral", "axial", "quantization", "dropout"});
     if (!node["model"]) in_.fail(node, "noise needs a model (none or kinect)");
     NoiseConfig c = noise(node["model"]);
-    auto number = [&](const YAML::Node& stage, const std::string& what, const char* key,
-                      double& v, double lo, double hi) {
+    auto number = [&](const YAML::Node& stage, const std::string& what, const char* key, double& v,
+                      double lo, double hi) {
       if (!stage[key]) return;
       const std::string name = what + "." + key;
       v = in_.number(stage[key], name);
       if (!(v >= lo && v <= hi))
-        in_.fail(stage[key], name + " must be in [" + format_number(lo) + ", " +
-                                 format_number(hi) + "], got " + stage[key].Scalar());
+        in_.fail(stage[key], name + " must be in [" + format_number(lo) + ", " + format_number(hi) +
+                                 "], got " + stage[key].Scalar());
     };
     auto positive = [&](const YAML::Node& stage, const std::string& what, const char* key,
                         double& v) {
@@ -237,7 +253,8 @@ class SceneParser {
     };
     if (node["matching_width"]) {
       const long long w = in_.integer(node["matching_width"], "noise.matching_width");
-      if (w < 1 || w > 16384) in_.fail(node["matching_width"], "noise.matching_width must be in 1..16384");
+      if (w < 1 || w > 16384)
+        in_.fail(node["matching_width"], "noise.matching_width must be in 1..16384");
       c.matching_width = int(w);
     }
     constexpr double kBig = 1e9;
@@ -251,9 +268,13 @@ class SceneParser {
       number(n, "noise.lateral", "sigma_px", c.lateral.sigma_px, 0, 100);
       if (n["method"]) {
         const std::string m = in_.string(n["method"], "noise.lateral.method");
-        if (m == "resample") c.lateral.method = LateralJitterConfig::Method::kResample;
-        else if (m == "recast") c.lateral.method = LateralJitterConfig::Method::kRecast;
-        else in_.fail(n["method"], "unknown noise.lateral.method '" + m + "' (expected resample or recast)");
+        if (m == "resample")
+          c.lateral.method = LateralJitterConfig::Method::kResample;
+        else if (m == "recast")
+          c.lateral.method = LateralJitterConfig::Method::kRecast;
+        else
+          in_.fail(n["method"],
+                   "unknown noise.lateral.method '" + m + "' (expected resample or recast)");
       }
     }
     if (const YAML::Node n = node["axial"]) {
@@ -271,8 +292,9 @@ class SceneParser {
       number(n, "noise.quantization", "depth_unit", c.quantization.depth_unit, 0, 1);
     }
     if (const YAML::Node n = node["dropout"]) {
-      in_.check_keys(n, "noise.dropout", {"enabled", "range", "grazing_deg", "grazing_ramp_deg",
-                                          "window_px", "min_consistent", "jump_px"});
+      in_.check_keys(n, "noise.dropout",
+                     {"enabled", "range", "grazing_deg", "grazing_ramp_deg", "window_px",
+                      "min_consistent", "jump_px"});
       enabled(n, "noise.dropout", c.dropout.enabled);
       if (n["range"]) c.dropout.range = in_.boolean(n["range"], "noise.dropout.range");
       number(n, "noise.dropout", "grazing_deg", c.dropout.grazing_deg, 1e-9, 90);
@@ -280,7 +302,8 @@ class SceneParser {
       if (n["window_px"]) {
         const long long w = in_.integer(n["window_px"], "noise.dropout.window_px");
         if (w < 1 || w > 63 || w % 2 == 0)
-          in_.fail(n["window_px"], "noise.dropout.window_px must be odd, 1..63, got " + n["window_px"].Scalar());
+          in_.fail(n["window_px"],
+                   "noise.dropout.window_px must be odd, 1..63, got " + n["window_px"].Scalar());
         c.dropout.window_px = int(w);
       }
       number(n, "noise.dropout", "min_consistent", c.dropout.min_consistent, 0, 1);
@@ -301,11 +324,15 @@ class SceneParser {
   Keyframe pose(const YAML::Node& node, const std::string& what, bool camera, bool keyed,
                 const Keyframe& base) {
     if (camera)
-      in_.check_keys(node, what, keyed ? std::initializer_list<const char*>{"t", "position", "look_at", "up", "rotation_deg"}
-                                       : std::initializer_list<const char*>{"position", "look_at", "up", "rotation_deg"});
+      in_.check_keys(
+          node, what,
+          keyed
+              ? std::initializer_list<const char*>{"t", "position", "look_at", "up", "rotation_deg"}
+              : std::initializer_list<const char*>{"position", "look_at", "up", "rotation_deg"});
     else
-      in_.check_keys(node, what, keyed ? std::initializer_list<const char*>{"t", "position", "rotation_deg"}
-                                       : std::initializer_list<const char*>{"position", "rotation_deg"});
+      in_.check_keys(node, what,
+                     keyed ? std::initializer_list<const char*>{"t", "position", "rotation_deg"}
+                           : std::initializer_list<const char*>{"position", "rotation_deg"});
     Keyframe k = base;
     if (keyed) {
       if (!node["t"]) in_.fail(node, what + " needs a time t");
@@ -322,7 +349,8 @@ class SceneParser {
       k.rotation = q;
     } else if (node["look_at"]) {
       const Eigen::Vector3d target = in_.vec3(node["look_at"], what + ".look_at");
-      const Eigen::Vector3d up = node["up"] ? in_.vec3(node["up"], what + ".up") : Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d up =
+          node["up"] ? in_.vec3(node["up"], what + ".up") : Eigen::Vector3d::UnitZ();
       try {
         k.rotation = Eigen::Quaterniond(look_at_pose(k.position, target, up).rotation());
       } catch (const std::invalid_argument& e) {
@@ -356,8 +384,9 @@ class SceneParser {
     base.rotation = Eigen::Quaterniond(look_at_pose({0, 0, 1}, {1, 0, 1}, {0, 0, 1}).rotation());
     if (node["pose"]) base = pose(node["pose"], "camera.pose", true, false, base);
     CameraSpec c;
-    c.trajectory = node["trajectory"] ? trajectory(node["trajectory"], "camera.trajectory", true, base)
-                                      : Trajectory(std::vector<Keyframe>{base});
+    c.trajectory = node["trajectory"]
+                       ? trajectory(node["trajectory"], "camera.trajectory", true, base)
+                       : Trajectory(std::vector<Keyframe>{base});
     return c;
   }
 
@@ -415,7 +444,8 @@ class SceneParser {
     const std::string what = "object '" + o.name + "'";
     for (const auto& other : spec_.objects)
       if (other.name == o.name) in_.fail(node["name"], "duplicate object name '" + o.name + "'");
-    if (node["shape"] && node["mesh"]) in_.fail(node, what + ": give either shape or mesh, not both");
+    if (node["shape"] && node["mesh"])
+      in_.fail(node, what + ": give either shape or mesh, not both");
     if (node["shape"]) {
       o.shape = shape(node["shape"], what + ".shape");
     } else if (node["mesh"]) {
@@ -425,8 +455,8 @@ class SceneParser {
       in_.fail(node, what + " needs a shape or a mesh");
     }
     o.class_name = node["class"] ? in_.string(node["class"], what + ".class")
-                   : o.shape          ? shape_type_name(o.shape->type)
-                                      : "object";
+                   : o.shape     ? shape_type_name(o.shape->type)
+                                 : "object";
     if (o.class_name.empty()) in_.fail(node["class"], what + ".class must not be empty");
     if (node["scale"]) {
       const YAML::Node s = node["scale"];
@@ -444,8 +474,9 @@ class SceneParser {
     }
     Keyframe base;
     if (node["pose"]) base = pose(node["pose"], what + ".pose", false, false, base);
-    o.trajectory = node["trajectory"] ? trajectory(node["trajectory"], what + ".trajectory", false, base)
-                                      : Trajectory(std::vector<Keyframe>{base});
+    o.trajectory = node["trajectory"]
+                       ? trajectory(node["trajectory"], what + ".trajectory", false, base)
+                       : Trajectory(std::vector<Keyframe>{base});
     return o;
   }
 

@@ -65,10 +65,12 @@ std::string timestamp(double t) {
 
 }  // namespace
 
-SequenceWriter::SequenceWriter(std::filesystem::path dir, const SceneSpec& spec,
-                               const World& world, OutputOptions options,
-                               std::string command_line)
-    : dir_(std::move(dir)), spec_(spec), world_(world), options_(options),
+SequenceWriter::SequenceWriter(std::filesystem::path dir, const SceneSpec& spec, const World& world,
+                               OutputOptions options, std::string command_line)
+    : dir_(std::move(dir)),
+      spec_(spec),
+      world_(world),
+      options_(options),
       command_line_(std::move(command_line)) {
   std::filesystem::create_directories(dir_);
 }
@@ -85,8 +87,10 @@ void SequenceWriter::write_index(const std::string& relative, const std::string&
 }
 
 void SequenceWriter::write(const Frame& frame) {
-  if (options_.layout == OutputLayout::kTum) write_tum(frame);
-  else write_kinsim(frame);
+  if (options_.layout == OutputLayout::kTum)
+    write_tum(frame);
+  else
+    write_kinsim(frame);
   frames_.push_back({frame.index, frame.time, frame.world_from_camera, frame.objects});
 }
 
@@ -104,21 +108,36 @@ void SequenceWriter::write_kinsim(const Frame& f) {
                                           ? f.world_from_camera
                                           : Eigen::Isometry3d::Identity();
   std::vector<std::function<void()>> jobs = {
-      [&] { write_frame_pcd(dir_ / ("cloud/" + n + ".pcd"), f, viewpoint); record("cloud/" + n + ".pcd"); },
+      [&] {
+        write_frame_pcd(dir_ / ("cloud/" + n + ".pcd"), f, viewpoint);
+        record("cloud/" + n + ".pcd");
+      },
       [&] {
         const auto mm = depth_units(f.depth, 1000.0);
         write_png_gray16(dir_ / ("depth/" + n + ".png"), W, H, mm.data());
         record("depth/" + n + ".png");
       },
-      [&] { write_exr_depth(dir_ / ("depth_exr/" + n + ".exr"), W, H, f.depth.data()); record("depth_exr/" + n + ".exr"); },
-      [&] { write_exr_depth(dir_ / ("gt_depth/" + n + ".exr"), W, H, f.gt_depth.data()); record("gt_depth/" + n + ".exr"); },
+      [&] {
+        write_exr_depth(dir_ / ("depth_exr/" + n + ".exr"), W, H, f.depth.data());
+        record("depth_exr/" + n + ".exr");
+      },
+      [&] {
+        write_exr_depth(dir_ / ("gt_depth/" + n + ".exr"), W, H, f.gt_depth.data());
+        record("gt_depth/" + n + ".exr");
+      },
       [&] {
         const auto rgb = flat_rgb(f.rgb);
         write_png_rgb8(dir_ / ("rgb/" + n + ".png"), W, H, rgb.data());
         record("rgb/" + n + ".png");
       },
-      [&] { write_png_gray16(dir_ / ("labels/class/" + n + ".png"), W, H, f.class_id.data()); record("labels/class/" + n + ".png"); },
-      [&] { write_png_gray16(dir_ / ("labels/instance/" + n + ".png"), W, H, f.instance_id.data()); record("labels/instance/" + n + ".png"); },
+      [&] {
+        write_png_gray16(dir_ / ("labels/class/" + n + ".png"), W, H, f.class_id.data());
+        record("labels/class/" + n + ".png");
+      },
+      [&] {
+        write_png_gray16(dir_ / ("labels/instance/" + n + ".png"), W, H, f.instance_id.data());
+        record("labels/instance/" + n + ".png");
+      },
       [&] {
         const std::vector<std::uint16_t> m(f.motion.begin(), f.motion.end());  // flags 0..3
         write_png_gray16(dir_ / ("motion/" + n + ".png"), W, H, m.data());
@@ -126,7 +145,10 @@ void SequenceWriter::write_kinsim(const Frame& f) {
       },
   };
   if (options_.previews)
-    jobs.push_back([&] { write_preview_png(dir_ / ("preview/" + n + ".png"), f); record("preview/" + n + ".png"); });
+    jobs.push_back([&] {
+      write_preview_png(dir_ / ("preview/" + n + ".png"), f);
+      record("preview/" + n + ".png");
+    });
   run_all(jobs, options_.threads);
 }
 
@@ -163,8 +185,8 @@ void SequenceWriter::finish() {
       const Eigen::Quaterniond q(r.camera.rotation());
       const Eigen::Vector3d t = r.camera.translation();
       char line[256];
-      std::snprintf(line, sizeof line, "%s %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", ts.c_str(),
-                    t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+      std::snprintf(line, sizeof line, "%s %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", ts.c_str(), t.x(),
+                    t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
       gt += line;
     }
     write_index("rgb.txt", rgb);
@@ -182,14 +204,21 @@ void SequenceWriter::finish() {
   m["noise"] = noise_config_json(spec_.noise);
   m["layout"] = options_.layout == OutputLayout::kTum ? "tum" : "kinsim";
   m["pcd_viewpoint"] = options_.viewpoint == ViewpointConvention::kWorld ? "world" : "sensor";
-  m["conventions"] = {{"world", "right-handed, z up, metres (REP-103)"},
-                      {"cloud", "optical frame: x right, y down, z forward"},
-                      {"depth_png", options_.layout == OutputLayout::kTum ? "uint16, 1/5000 m, 0 = invalid"
-                                                                          : "uint16, millimetres, 0 = invalid"},
-                      {"camera_pose", "optical frame in the world"}};
-  m["sensor"] = {{"name", s.name},           {"width", s.width},         {"height", s.height},
-                 {"fx", s.fx},               {"fy", s.fy},               {"cx", s.cx},
-                 {"cy", s.cy},               {"baseline", s.baseline},   {"min_range", s.min_range},
+  m["conventions"] = {
+      {"world", "right-handed, z up, metres (REP-103)"},
+      {"cloud", "optical frame: x right, y down, z forward"},
+      {"depth_png", options_.layout == OutputLayout::kTum ? "uint16, 1/5000 m, 0 = invalid"
+                                                          : "uint16, millimetres, 0 = invalid"},
+      {"camera_pose", "optical frame in the world"}};
+  m["sensor"] = {{"name", s.name},
+                 {"width", s.width},
+                 {"height", s.height},
+                 {"fx", s.fx},
+                 {"fy", s.fy},
+                 {"cx", s.cx},
+                 {"cy", s.cy},
+                 {"baseline", s.baseline},
+                 {"min_range", s.min_range},
                  {"max_range", s.max_range}};
   json classes = json::array();
   for (std::size_t c = 0; c < world_.classes().size(); ++c)
@@ -197,8 +226,10 @@ void SequenceWriter::finish() {
   m["classes"] = classes;
   json objects = json::array();
   for (const WorldObject& o : world_.objects())
-    objects.push_back({{"instance_id", o.instance_id}, {"name", o.name},
-                       {"class_id", o.class_id}, {"class", o.class_name},
+    objects.push_back({{"instance_id", o.instance_id},
+                       {"name", o.name},
+                       {"class_id", o.class_id},
+                       {"class", o.class_name},
                        {"source", o.model->source}});
   m["objects"] = objects;
   json frames = json::array();
@@ -210,8 +241,8 @@ void SequenceWriter::finish() {
       j["moved"] = p.moved;
       fo.push_back(j);
     }
-    frames.push_back({{"index", r.index}, {"time", r.time}, {"camera", pose_json(r.camera)},
-                      {"objects", fo}});
+    frames.push_back(
+        {{"index", r.index}, {"time", r.time}, {"camera", pose_json(r.camera)}, {"objects", fo}});
   }
   m["frames"] = frames;
   json files = json::array();

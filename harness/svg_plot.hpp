@@ -1,0 +1,27 @@
+#pragma once
+/// Line and scatter plots as standalone SVG: enough for validation reports a person opens in a
+/// browser, with no plotting dependency.
+
+#include <string>
+#include <vector>
+
+namespace kinsim::cli {
+
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;
+  std::string color = "#1f77b4";
+  bool line = true;  ///< polyline; otherwise markers
+  bool dashed = false;
+};
+
+struct Plot {
+  std::string title, x_label, y_label;
+  std::vector<PlotSeries> series;
+  /// Vertical marker lines (x, label), e.g. predicted edges.
+  std::vector<std::pair<double, std::string>> markers;
+  /// The SVG document; axes span the data (and markers) with a small margin.
+  std::string svg(int width = 820, int height = 440) const;
+};
+
+}  // namespace kinsim::cli
