@@ -36,7 +36,7 @@ json num(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
-json report_json(const NoiseValidation& r, double seconds) {
+json report_json(const NoiseValidation& r) {
   json j;
   j["all_criteria_met"] = r.all_passed();
   int passed = 0;
@@ -110,7 +110,6 @@ json report_json(const NoiseValidation& r, double seconds) {
                     {"step_formula_m", num(b.step_formula)},
                     {"implied_fb_px_m", num(b.implied_fb)}});
   j["real_kinect"] = {{"file", "../shared/data/pcl/office1.pcd"}, {"bins", real}};
-  j["seconds"] = seconds;
   return j;
 }
 
@@ -318,20 +317,39 @@ void write_plots(const NoiseValidation& r, const std::filesystem::path& dir) {
   write_png_rgb8(dir / "step_edge.png", pic.width, pic.height, pic.rgb.data());
 }
 
+/// One line per target; the full criteria list is in report.md. Failed criteria are listed.
 void print_table(const NoiseValidation& r) {
-  std::printf("%-12s %-52s %12s %12s %9s  %s\n", "group", "criterion", "measured", "expected",
-              "tolerance", "");
-  for (const NoiseCriterion& c : r.criteria)
-    std::printf("%-12s %-52s %12s %12s %9s  %s\n", c.group.c_str(), c.name.c_str(),
-                value(c, c.measured).c_str(), value(c, c.expected).c_str(), tolerance(c).c_str(),
-                c.passed ? "pass" : "FAIL");
+  std::printf(
+      "planes facing the sensor (mm)    sigma_z Nguyen | all stages expected | spacing "
+      "z^2/8fb 2.85e-3z^2\n");
+  for (const PlaneMeasurement& m : r.planes)
+    std::printf("  %-11s z = %.1f m          %6s %6s | %10s %8s | %7s %7s %7s\n", m.sensor.c_str(),
+                m.z, mm(m.sigma_axial).c_str(), mm(m.sigma_nguyen).c_str(),
+                mm(m.sigma_total).c_str(), mm(m.sigma_total_expected).c_str(),
+                mm(m.spacing_lattice).c_str(), mm(m.step_formula).c_str(),
+                mm(m.step_khoshelham).c_str());
+  std::printf(
+      "tilted planes at 1.5 m (mm)      sigma_z expected | all stages expected | dropouts\n");
+  for (const TiltMeasurement& m : r.tilts)
+    std::printf("  %4.0f deg                        %6s %8s | %10s %8s | %8s\n", m.angle_deg,
+                mm(m.sigma_axial).c_str(), mm(m.sigma_expected).c_str(), mm(m.sigma_total).c_str(),
+                mm(m.sigma_total_expected).c_str(), pct(m.dropout_fraction).c_str());
+  std::printf(
+      "shadow band, box at 1.0 m before a wall at 1.5 m: expected | left right | all stages\n");
+  for (const ShadowMeasurement& m : r.shadows)
+    std::printf("  %-11s                      %5.2f px | %4.0f %5.0f | %4.0f %4.0f px\n",
+                m.sensor.c_str(), m.expected_px, m.left_px, m.right_px, m.left_full_px,
+                m.right_full_px);
   if (!r.real_levels.empty()) {
-    std::printf("\nreal Kinect (office1.pcd) depth-level spacing, beside z^2/(8fb):\n");
+    std::printf("real Kinect office1.pcd, level spacing (mm): real | model | implied f b (px m)\n");
     for (const RealLevelBin& b : r.real_levels)
-      std::printf("  %.2f-%.2f m (median %.3f m): %6s mm  (model %6s mm, implied f b %.1f px m)\n",
-                  b.z_lo, b.z_hi, b.z_median, mm(b.spacing, 1).c_str(),
-                  mm(b.step_formula, 1).c_str(), b.implied_fb);
+      std::printf("  %.2f-%.2f m                      %6s | %5s | %.1f\n", b.z_lo, b.z_hi,
+                  mm(b.spacing, 1).c_str(), mm(b.step_formula, 1).c_str(), b.implied_fb);
   }
+  for (const NoiseCriterion& c : r.criteria)
+    if (!c.passed)
+      std::printf("FAILED %s: %s: %s, expected %s within %s\n", c.group.c_str(), c.name.c_str(),
+                  value(c, c.measured).c_str(), value(c, c.expected).c_str(), tolerance(c).c_str());
 }
 
 void run_validate(const ValidateArgs& a) {
@@ -339,7 +357,7 @@ void run_validate(const ValidateArgs& a) {
   const NoiseValidation r = validate_noise(a.threads);
   const double seconds = sw.seconds();
   const std::filesystem::path dir(a.out);
-  const std::string json_text = report_json(r, seconds).dump(2) + "\n";
+  const std::string json_text = report_json(r).dump(2) + "\n";
   write_file_atomic(dir / "report.json", json_text);
   write_file_atomic(dir / "report.md", report_md(r, seconds));
   write_plots(r, dir);

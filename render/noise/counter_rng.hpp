@@ -57,7 +57,9 @@ class CounterRng {
 /// (SIMD body or scalar tail), so runs are always whole rows, as they are for any thread count.
 class GaussianRow {
  public:
-  void fill(const CounterRng& rng, std::uint64_t first_pixel, int count, NoiseStream stream) {
+  /// `pairs` false: only x() is wanted, and y() is left stale.
+  void fill(const CounterRng& rng, std::uint64_t first_pixel, int count, NoiseStream stream,
+            bool pairs = true) {
     u1_.resize(count), u2_.resize(count);
     for (int k = 0; k < count; ++k) {
       const std::uint64_t b = rng.bits(first_pixel + std::uint64_t(k), stream);
@@ -66,7 +68,7 @@ class GaussianRow {
     }
     radius_ = (-2.0f * u1_.log()).sqrt();
     x_ = radius_ * u2_.cos();
-    y_ = radius_ * u2_.sin();
+    if (pairs) y_ = radius_ * u2_.sin();
   }
   float x(int k) const { return x_[k]; }
   float y(int k) const { return y_[k]; }

@@ -81,8 +81,9 @@ void Dropouts::prepare_window_test(const Frame& frame, const MatchingScale& matc
   near_rough_.assign(bit_rows, 0);
   parallel_for(std::size_t(H), threads, [&](std::size_t v) {
     const std::size_t row = v * std::size_t(W);
-    auto joined = [&](std::size_t a, std::size_t c) {
-      return P[c].z() > 0 && on_plane(N[a], N[a].dot(P[a]), P[c], tolerance) &&
+    // Whether neighbour c lies on pixel a's tangent plane (offset_a) and a on c's.
+    auto joined = [&](std::size_t a, float offset_a, std::size_t c) {
+      return P[c].z() > 0 && on_plane(N[a], offset_a, P[c], tolerance) &&
              on_plane(N[c], N[c].dot(P[c]), P[a], tolerance);
     };
     std::uint64_t* va = &valid_[v * std::size_t(words)];
@@ -92,9 +93,10 @@ void Dropouts::prepare_window_test(const Frame& frame, const MatchingScale& matc
       const std::size_t i = row + std::size_t(u);
       if (!(P[i].z() > 0)) continue;
       const std::uint64_t bit = std::uint64_t(1) << (u & 63);
+      const float offset = N[i].dot(P[i]);
       va[u >> 6] |= bit;
-      if (u + 1 < W && joined(i, i + 1)) ri[u >> 6] |= bit;
-      if (int(v) + 1 < H && joined(i, i + std::size_t(W))) dn[u >> 6] |= bit;
+      if (u + 1 < W && joined(i, offset, i + 1)) ri[u >> 6] |= bit;
+      if (int(v) + 1 < H && joined(i, offset, i + std::size_t(W))) dn[u >> 6] |= bit;
     }
   });
   // Rough pixels, widened by the radius along the row (window_failures_in_row widens them

@@ -44,7 +44,7 @@ class Dropouts {
 
   /// Whether a reported depth falls outside the sensor's range.
   bool out_of_range(float z, const SensorModel& s) const {
-    return config_.range && (z < float(s.min_range) || z > float(s.max_range));
+    return config_.range && !(z >= float(s.min_range) && z <= float(s.max_range));
   }
 
  private:

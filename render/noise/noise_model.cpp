@@ -42,28 +42,36 @@ void NoiseModel::per_pixel_stages(Frame& frame, const MatchingScale& matching,
   const bool axial = axial_.enabled(), quantize = quantizer_.enabled();
   if (quantize && levels_.fb != matching.fb) quantizer_.build_levels(matching.fb, levels_);
   const bool dropouts = dropouts_.enabled();
+  // Raw pointers: stores through them would otherwise make the compiler reload every vector's
+  // data pointer after each store.
+  float* const depth = frame.depth.data();
+  Eigen::Vector3f* const points = frame.points.data();
+  Eigen::Vector3f* const normals = frame.normals.data();
+  const float* const ray_x = rays_.x.data();
+  const float* const ray_y = rays_.y.data();
   parallel_for(std::size_t(frame.height()), threads, [&](std::size_t v) {
     thread_local GaussianRow normal;
     thread_local std::vector<std::uint8_t> window_failed;
-    if (axial) normal.fill(rng, v * W, int(W), NoiseStream::kAxial);
+    if (axial) normal.fill(rng, v * W, int(W), NoiseStream::kAxial, /*pairs=*/false);
     window_failed.resize(W);
     if (dropouts) dropouts_.window_failures_in_row(int(v), window_failed.data());
+    const std::uint8_t* const failed = window_failed.data();
     for (std::size_t u = 0; u < W; ++u) {
       const std::size_t i = v * W + u;
-      float z = frame.depth[i];
+      float z = depth[i];
       if (std::isfinite(z)) {
-        const float cos_theta = cos_incidence(frame.normals[i], frame.points[i]);
+        const float cos_theta = cos_incidence(normals[i], points[i]);
         if (axial) z = axial_.perturb(z, cos_theta, normal.x(int(u)));
         if (quantize) z = quantizer_.quantize(z, levels_);
-        if (dropouts && (window_failed[u] || dropouts_.grazing_lost(cos_theta, rng, i) ||
+        if (dropouts && (failed[u] || dropouts_.grazing_lost(cos_theta, rng, i) ||
                          dropouts_.out_of_range(z, frame.sensor)))
           z = Frame::kInvalid;
       }
-      frame.depth[i] = z;
+      depth[i] = z;
       if (std::isfinite(z)) {
-        frame.points[i] = Eigen::Vector3f(rays_.x[u], rays_.y[v], 1.0f) * z;
+        points[i] = Eigen::Vector3f(ray_x[u], ray_y[v], 1.0f) * z;
       } else {
-        frame.points[i] = frame.normals[i] = nan3;
+        points[i] = normals[i] = nan3;
       }
     }
   });
