@@ -7,5 +7,8 @@ set_target_properties(kinsim_core PROPERTIES EXPORT_NAME core OUTPUT_NAME kinsim
   LINKER_LANGUAGE CXX)
 target_link_libraries(kinsim_core PUBLIC kinsim::common Eigen3::Eigen
   PRIVATE $<BUILD_INTERFACE:kinsim_warnings> TBB::tbb)
+# Same bits from every SIMD clone (common/simd.hpp) and from PCL's baseline build: no fused
+# multiply-adds the source does not write.
+target_compile_options(kinsim_core PRIVATE -ffp-contract=off)
 install(TARGETS kinsim_core EXPORT kinsimTargets)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/core FILES_MATCHING PATTERN "*.hpp")
