@@ -5,8 +5,13 @@ add_library(kinsim_core STATIC ${KINSIM_CORE_SOURCES})
 add_library(kinsim::core ALIAS kinsim_core)
 set_target_properties(kinsim_core PROPERTIES EXPORT_NAME core OUTPUT_NAME kinsim_core
   LINKER_LANGUAGE CXX)
+# FLANN (header-only here) gives the PCL-compatible CVFH the neighbour order of PCL's kd-tree;
+# its headers pull in LZ4 for index serialization.
+find_path(KINSIM_FLANN_INCLUDE_DIR flann/algorithms/kdtree_single_index.h REQUIRED)
+find_library(KINSIM_LZ4_LIBRARY lz4 REQUIRED)
+target_include_directories(kinsim_core SYSTEM PRIVATE ${KINSIM_FLANN_INCLUDE_DIR})
 target_link_libraries(kinsim_core PUBLIC kinsim::common Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:kinsim_warnings> TBB::tbb)
+  PRIVATE $<BUILD_INTERFACE:kinsim_warnings> TBB::tbb ${KINSIM_LZ4_LIBRARY})
 # Same bits from every SIMD clone (common/simd.hpp) and from PCL's baseline build: no fused
 # multiply-adds the source does not write.
 target_compile_options(kinsim_core PRIVATE -ffp-contract=off)

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/features/descriptors.hpp"
+#include "core/features/vfh.hpp"
 
 namespace kinsim::core {
 
@@ -40,6 +41,10 @@ void write_pfh_pcd(const std::string& path, const std::vector<PfhSignature>& sig
 
 void write_fpfh_pcd(const std::string& path, const std::vector<FpfhSignature>& signatures) {
   write_signatures(path, "fpfh", signatures);
+}
+
+void write_vfh_pcd(const std::string& path, const std::vector<VfhSignature>& signatures) {
+  write_signatures(path, "vfh", signatures);
 }
 
 }  // namespace kinsim::core

@@ -1,6 +1,6 @@
 /// `kinsim describe` as scripts use it: one-line errors with a non-zero exit and nothing
-/// written, and on success the PCD savePCDFileBinary writes for PFH / FPFH signatures, holding
-/// what compute_pfh / compute_fpfh give.
+/// written, and on success the PCD savePCDFileBinary writes for PFH / FPFH / VFH signatures,
+/// holding what compute_pfh / compute_fpfh / compute_vfh / compute_cvfh give.
 
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "core/features/descriptors.hpp"
+#include "core/features/vfh.hpp"
 #include "core/io/pcd_cloud.hpp"
 #include "tests/support/scratch_dir.hpp"
 
@@ -54,7 +55,7 @@ TEST_F(DescribeCli, RejectsBadInput) {
   expect_failure((dir_ / "missing.pcd").string() + " " + out() + ok, "missing.pcd");
   expect_failure(bun0() + " " + out() + " --descriptor pfh --radius 0", "--radius");
   expect_failure(bun0() + " " + out() + " --descriptor pfh --radius -1", "--radius");
-  expect_failure(bun0() + " " + out() + " --descriptor vfh --radius 0.01", "--descriptor");
+  expect_failure(bun0() + " " + out() + " --descriptor shot --radius 0.01", "--descriptor");
   const std::string xyz = file("xyz.pcd",
                                "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
                                "WIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n"
@@ -97,6 +98,83 @@ TEST_F(DescribeCli, WritesPclSignatureClouds) {
   ASSERT_EQ(bytes.size(), fpfh_header.size() + 397 * 33 * 4);
   EXPECT_EQ(bytes.substr(0, fpfh_header.size()), fpfh_header);
   EXPECT_EQ(0, std::memcmp(bytes.data() + fpfh_header.size(), fpfh.data(), 397 * 33 * 4));
+}
+
+TEST_F(DescribeCli, RejectsBadClusterInput) {
+  expect_failure(bun0() + " " + out() + " --descriptor vfh --vfh-mode fixed", "--vfh-mode");
+  expect_failure(bun0() + " " + out() + " --descriptor cvfh --radius -0.01", "--radius");
+  expect_failure(bun0() + " " + out() + " --descriptor cvfh --cluster-tolerance 0",
+                 "--cluster-tolerance");
+  expect_failure(bun0() + " " + out() + " --descriptor vfh --indices " + file("one.txt", "3\n"),
+                 "at least 2");
+  expect_failure(
+      bun0() + " " + out() + " --descriptor vfh --indices " + file("far.txt", "0\n400\n"), "400");
+  /// Normals without curvature: VFH works, CVFH needs the curvature.
+  const std::string no_curvature =
+      file("nc.pcd",
+           "VERSION 0.7\nFIELDS x y z normal_x normal_y normal_z\nSIZE 4 4 4 4 4 4\n"
+           "TYPE F F F F F F\nCOUNT 1 1 1 1 1 1\nWIDTH 3\nHEIGHT 1\n"
+           "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n0 0 1 0 0 -1\n0.01 0 1 0 0 -1\n"
+           "nan nan nan nan nan nan\n");
+  expect_failure(no_curvature + " " + out() + " --descriptor cvfh", "curvature");
+  /// A cluster index on an invalid point.
+  expect_failure(
+      no_curvature + " " + out() + " --descriptor vfh --indices " + file("nan.txt", "0\n2\n"),
+      "invalid");
+  const Result r = run(no_curvature + " " + out() + " --descriptor vfh");
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+TEST_F(DescribeCli, WritesVfhAndCvfhSignatureClouds) {
+  const kinsim::core::PcdCloud bun = kinsim::core::read_pcd(bun0());
+  std::vector<int> all(bun.points.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+  const std::string header =
+      "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS vfh\nSIZE 4\nTYPE F\n"
+      "COUNT 308\nWIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA binary\n";
+
+  for (const char* mode : {"pcl-compatible", "corrected"}) {
+    const Result r = run(bun0() + " " + out() + " --descriptor vfh --vfh-mode " + mode);
+    ASSERT_EQ(r.code, 0) << r.err;
+    kinsim::core::VfhOptions options;
+    options.mode = *kinsim::core::parse_vfh_mode(mode);
+    const kinsim::core::VfhSignature vfh =
+        kinsim::core::compute_vfh(bun.points, bun.normals, all, options);
+    const std::string bytes = kinsim::testing::slurp(out());
+    ASSERT_EQ(bytes.size(), header.size() + 308 * 4) << mode;
+    EXPECT_EQ(bytes.substr(0, header.size()), header);
+    EXPECT_EQ(0, std::memcmp(bytes.data() + header.size(), vfh.data(), 308 * 4)) << mode;
+  }
+
+  /// CVFH of a cluster given by indices, with PCL's milk-test settings.
+  std::string idx;
+  std::vector<int> cluster;
+  for (int i = 0; i < 300; ++i) idx += std::to_string(i) + "\n", cluster.push_back(i);
+  const Result r = run(bun0() + " " + out() +
+                       " --descriptor cvfh --radius 0.02 --cluster-tolerance 0.015"
+                       " --angle-threshold 0.13 --curvature-threshold 0.025 --min-points 20"
+                       " --threads 2 --indices " +
+                       file("cluster.txt", idx));
+  ASSERT_EQ(r.code, 0) << r.err;
+  kinsim::core::CvfhOptions options;
+  options.normal_radius = 0.02f;
+  options.cluster_tolerance = 0.015f;
+  options.angle_threshold = 0.13f;
+  options.curvature_threshold = 0.025f;
+  options.min_points = 20;
+  const auto cvfh =
+      kinsim::core::compute_cvfh(bun.points, bun.normals, bun.curvature, cluster, options);
+  ASSERT_FALSE(cvfh.signatures.empty());
+  const std::string n = std::to_string(cvfh.signatures.size());
+  const std::string cvfh_header =
+      "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS vfh\nSIZE 4\nTYPE F\n"
+      "COUNT 308\nWIDTH " +
+      n + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\nDATA binary\n";
+  const std::string bytes = kinsim::testing::slurp(out());
+  ASSERT_EQ(bytes.size(), cvfh_header.size() + cvfh.signatures.size() * 308 * 4);
+  EXPECT_EQ(bytes.substr(0, cvfh_header.size()), cvfh_header);
+  EXPECT_EQ(0, std::memcmp(bytes.data() + cvfh_header.size(), cvfh.signatures.data(),
+                           cvfh.signatures.size() * 308 * 4));
 }
 
 }  // namespace
