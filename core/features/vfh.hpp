@@ -90,7 +90,10 @@ struct CvfhResult {
 /// VFH per region from its centroid and mean normal, with normalized distances and the size
 /// component, over all the cluster's points and their given normals. With no stable region,
 /// one VFH of the whole cluster; PCL then takes the centroid of the whole cloud, the corrected
-/// mode that of the cluster. Throws std::invalid_argument as compute_vfh.
+/// mode that of the cluster. PCL's region growing skips the first neighbour of each search of
+/// its unsorted kd-tree, so its regions depend on that tree: the compatible mode searches with
+/// the same FLANN tree, the corrected mode follows every link (regions are then the connected
+/// components). Throws std::invalid_argument as compute_vfh.
 CvfhResult compute_cvfh(const std::vector<Eigen::Vector3f>& points,
                         const std::vector<Eigen::Vector3f>& normals,
                         const std::vector<float>& curvature, const std::vector<int>& indices,

@@ -236,6 +236,17 @@ TEST(Cvfh, BoxCornerGivesOneSignaturePerFace) {
   }
   /// The two faces see the cluster differently.
   EXPECT_NE(r.signatures[0], r.signatures[1]);
+
+  /// Corrected: the same two faces (exact search, every link), f1 and f4 as in PCL's mode.
+  options.mode = VfhMode::kCorrected;
+  const CvfhResult fixed = compute_cvfh(c.points, c.normals, c.curvature, indices, options);
+  ASSERT_EQ(fixed.regions.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(fixed.regions[k].indices, r.regions[k].indices) << k;
+    for (const int start : {kF1, kF4})
+      for (int b = 0; b < 45; ++b)
+        EXPECT_NEAR(fixed.signatures[k][start + b], r.signatures[k][start + b], 1e-6) << k;
+  }
 }
 
 TEST(Cvfh, WithoutAStableRegionDescribesTheWholeCluster) {
