@@ -7,7 +7,7 @@
 #include <memory>
 #include <sstream>
 
-#include "harness/pcd_reader.hpp"
+#include "core/io/pcd_cloud.hpp"
 #include "render/noise/axial_noise.hpp"
 #include "render/noise/disparity_quantizer.hpp"
 #include "render/noise/noise_geometry.hpp"
@@ -276,10 +276,10 @@ ShadowMeasurement measure_shadow(const std::string& sensor, int threads) {
 /// is compared with the model's step at the gap's own depth, so that where in the bin the
 /// levels lie does not matter.
 std::vector<RealLevelBin> measure_real(const std::filesystem::path& file, double fb) {
-  const PcdXyz cloud = read_pcd_xyz(file);
+  const core::PcdCloud cloud = core::read_pcd(file.string());
   std::map<int, std::vector<double>> bins;  // bin index -> depths in m, on the mm grid
-  for (float z : cloud.z)
-    if (std::isfinite(z) && z > 0)
+  for (const Eigen::Vector3f& p : cloud.points)
+    if (const float z = p.z(); std::isfinite(z) && z > 0)
       bins[int(std::floor(z / 0.25))].push_back(std::round(z * 1000.0) / 1000.0);
   std::vector<RealLevelBin> out;
   for (const auto& [k, depths] : bins) {

@@ -14,7 +14,7 @@ void SceneOptions::add_overrides(CLI::App* cmd) {
                   "Sensor preset: kinect-vga (640x480) or kinect-qvga (320x240)");
   cmd->add_option("--frames", frames, "Number of frames (overrides the scene's)");
   cmd->add_option("--seed", seed, "Random seed (overrides the scene's)");
-  cmd->add_option("--noise", noise, "Noise model: none (overrides the scene's)");
+  cmd->add_option("--noise", noise, "Noise model: none or kinect (overrides the scene's)");
 }
 
 SceneSpec SceneOptions::load() const {

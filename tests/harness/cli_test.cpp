@@ -60,7 +60,6 @@ class Cli : public kinsim::testing::ScratchDirTest {
     for (const auto& p : parts) EXPECT_NE(r.err.find(p), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out)) << "output written for: " << args;
   }
-
 };
 
 TEST_F(Cli, VersionAndHelp) {
@@ -74,6 +73,7 @@ TEST_F(Cli, VersionAndHelp) {
   const Result rh = kinsim("render --help");
   EXPECT_EQ(rh.code, 0);
   EXPECT_NE(rh.out.find("--threads"), std::string::npos);
+  EXPECT_NE(rh.out.find("none or kinect"), std::string::npos) << rh.out;  // both noise models
   EXPECT_NE(kinsim("no-such-command").code, 0);
   EXPECT_NE(kinsim("").code, 0);
 }
