@@ -32,6 +32,11 @@ file(READ ${PROJECT_SOURCE_DIR}/scenes/default.yaml KINSIM_DEFAULT_SCENE)
 configure_file(scene/default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp @ONLY)
 target_sources(kinsim_render_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 kinsim_render_part(cast cast/*.cpp noise/*.cpp sequence/*.cpp)
+# The caster's per-packet loops select between computed values; without FP traps to honour the
+# compiler vectorizes them. Results are unchanged: no operation is reordered or contracted.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(cast/caster.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+endif()
 
 set(objects)
 foreach(part ${KINSIM_RENDER_PARTS})

@@ -233,8 +233,64 @@ int Caster::threads() const {
   return resolve_threads(impl_->options.threads);
 }
 
+namespace {
+
+/// What shading a hit on one surface needs, gathered once per cast so the pixel loop reads
+/// one small record instead of following the object and part pointers.
+struct Shade {
+  Eigen::Matrix3f face_to_camera;  ///< unit face normals (mesh frame) to the optical frame
+  Eigen::Matrix3f ng_to_camera;    ///< Embree's Ng to the optical frame (then normalized)
+  const Eigen::Vector3f* face_normals = nullptr;  ///< null: shade from Ng
+  const TriangleMesh* texture = nullptr;          ///< null: the flat `color`
+  Rgb8 color{0, 0, 0};
+  std::uint16_t class_id = 0, instance_id = 0;
+  std::uint8_t motion = 0;  ///< Frame::kMovedHere where the surface's object moved
+};
+
+/// The hits of one packet that all lie on one flat-shaded surface, as arrays over the 16
+/// lanes that the compiler vectorizes. The arithmetic and its order are those of the scalar
+/// path's Eigen expressions (a fixed-size product or dot sums x0*y0 + (x1*y1 + x2*y2)), so
+/// both give the same bits.
+struct UniformTile {
+  float depth[16], px[16], py[16], pz[16], nx[16], ny[16], nz[16];
+
+  void shade(const Shade& sh, const RTCRayHit16& rh, const float* rx, const float* ry,
+             float min_range, float max_range) {
+    float fx[16], fy[16], fz[16];
+    for (int k = 0; k < 16; ++k) {  // a gather: scalar
+      const Eigen::Vector3f& f = sh.face_normals[rh.hit.primID[k]];
+      fx[k] = f.x(), fy[k] = f.y(), fz[k] = f.z();
+    }
+    const Eigen::Matrix3f& m = sh.face_to_camera;
+    const float m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1),
+                m12 = m(1, 2), m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);
+    const float nan = Frame::kInvalid;
+    for (int k = 0; k < 16; ++k) {
+      // Everything is computed for every lane and then selected: no branch, so it vectorizes.
+      const float x = m00 * fx[k] + (m01 * fy[k] + m02 * fz[k]);
+      const float y = m10 * fx[k] + (m11 * fy[k] + m12 * fz[k]);
+      const float z = m20 * fx[k] + (m21 * fy[k] + m22 * fz[k]);
+      // Surfaces are two-sided: face the camera (negation is exact, as is the product by -1).
+      const float sign = x * rx[k] + (y * ry[k] + z) > 0 ? -1.0f : 1.0f;
+      const float t = rh.ray.tfar[k];
+      const float p_x = rx[k] * t, p_y = ry[k] * t;
+      const bool in_range = !(t < min_range) & !(t > max_range);
+      depth[k] = in_range ? t : nan;
+      px[k] = in_range ? p_x : nan;
+      py[k] = in_range ? p_y : nan;
+      pz[k] = in_range ? t : nan;
+      nx[k] = in_range ? sign * x : nan;
+      ny[k] = in_range ? sign * y : nan;
+      nz[k] = in_range ? sign * z : nan;
+    }
+  }
+};
+
+}  // namespace
+
 void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from_camera,
-                  Frame& frame, const std::vector<Eigen::Vector2f>* jitter) const {
+                  Frame& frame, const std::vector<Eigen::Vector2f>* jitter,
+                  const MotionReference* motion) const {
   frame.resize(sensor);  // every pixel is written below
   frame.world_from_camera = world_from_camera;
   const int W = sensor.width, H = sensor.height;
@@ -252,41 +308,85 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
   for (int v = 0; v < H; ++v) ry[v] = sensor.ray(0.f, float(v)).y();
 
   // Normals go straight from each surface's mesh frame to the optical frame.
-  std::vector<Eigen::Matrix3f> normal_to_camera(surfaces.size());
-  for (std::size_t k = 0; k < surfaces.size(); ++k)
-    normal_to_camera[k] = Rt * surfaces[k].normal_to_world;
+  std::vector<Shade> shades(surfaces.size());
+  for (std::size_t k = 0; k < surfaces.size(); ++k) {
+    const Surface& s = surfaces[k];
+    Shade& sh = shades[k];
+    sh.face_to_camera = Rt * s.normal_to_world;
+    // Embree reports Ng in the instanced mesh's frame, or in the world when flattened.
+    sh.ng_to_camera = instanced ? sh.face_to_camera : Rt;
+    if (s.face_normals && s.similarity) sh.face_normals = s.face_normals->data();
+    if (s.object->color)
+      sh.color = *s.object->color;
+    else if (s.sphere)
+      sh.color = s.part->mesh.base_color;
+    else
+      sh.texture = &s.part->mesh;
+    sh.class_id = s.object->class_id;
+    sh.instance_id = s.object->instance_id;
+    if (motion && motion->moved[sh.instance_id - 1]) sh.motion = Frame::kMovedHere;
+  }
+  // Per instance id (0 = nothing): kMovedAway where that object moved since the previous frame.
+  std::vector<std::uint8_t> moved_away;
+  if (motion) {
+    moved_away.assign(impl_->world.objects().size() + 1, 0);
+    for (std::size_t o = 0; o < impl_->world.objects().size(); ++o)
+      if (motion->moved[o]) moved_away[o + 1] = Frame::kMovedAway;
+  }
+  const std::uint16_t* const previous_id = motion ? motion->previous_instance_id : nullptr;
 
-  auto ray_of = [&](int u, int v) {
-    Eigen::Vector3f ray(rx[u], ry[v], 1.f);
-    if (jitter) {
-      const Eigen::Vector2f& j = (*jitter)[std::size_t(v) * W + u];
-      ray.x() += float(j.x() / sensor.fx), ray.y() += float(j.y() / sensor.fy);
-    }
-    return ray;
-  };
+  const Shade* const shade = shades.data();
+  const std::uint8_t* const away = moved_away.data();
+  const Eigen::Vector2f* const jitter_px = jitter ? jitter->data() : nullptr;
+  const double fx = sensor.fx, fy = sensor.fy;
+  const Eigen::Vector3f nan3 = Eigen::Vector3f::Constant(Frame::kInvalid);
 
-  // A strip of 4 rows is traced tile by tile into a small buffer, then shaded row by row, so
-  // the frame's arrays are written sequentially rather than four rows at a time.
-  struct Hit {
-    float t, ngx, ngy, ngz, u, v;
-    unsigned surface, prim;
-  };
+  // Each packet is shaded as soon as it returns, straight into the frame: a 4x4 tile writes
+  // four short runs of each array, which stay in cache while the strip is traced.
   parallel_for(static_cast<std::size_t>(tiles_y), impl_->options.threads, [&](std::size_t ty) {
-    thread_local std::vector<Hit> strip;
-    strip.resize(std::size_t(kTile) * tiles_x * kTile);
-    const int stride = tiles_x * kTile;
+    // Copies in locals: the stores into the packet and the frame could otherwise alias the
+    // captured variables and force a reload of each after every store.
+    const int W = sensor.width, H = sensor.height;
+    const float r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2), r10 = R(1, 0), r11 = R(1, 1),
+                r12 = R(1, 2), r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
+    const float ox = origin.x(), oy = origin.y(), oz = origin.z();
+    const float* const ray_x = rx.data();
+    const float* const ray_y = ry.data();
+    // Raw pointers: stores through the byte-sized arrays would otherwise make the compiler
+    // reload every vector's data pointer after each store.
+    float* const depth = frame.depth.data();
+    float* const gt_depth = frame.gt_depth.data();
+    Eigen::Vector3f* const points = frame.points.data();
+    Eigen::Vector3f* const normals = frame.normals.data();
+    std::uint16_t* const class_id = frame.class_id.data();
+    std::uint16_t* const instance_id = frame.instance_id.data();
+    Rgb8* const rgb = frame.rgb.data();
+    std::uint8_t* const motion_mask = frame.motion.data();
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) RTCRayHit16 rh;
     alignas(64) int valid[16];
+    float lane_rx[16], lane_ry[16];  // each lane's optical ray (x, y, 1)
+    UniformTile tile;
     for (int tx = 0; tx < tiles_x; ++tx) {
       for (int k = 0; k < 16; ++k) {
         const int u = tx * kTile + (k & 3), v = int(ty) * kTile + (k >> 2);
         valid[k] = (u < W && v < H) ? -1 : 0;
-        const Eigen::Vector3f d = R * ray_of(std::min(u, W - 1), std::min(v, H - 1));
-        rh.ray.org_x[k] = origin.x(), rh.ray.org_y[k] = origin.y(), rh.ray.org_z[k] = origin.z();
-        rh.ray.dir_x[k] = d.x(), rh.ray.dir_y[k] = d.y(), rh.ray.dir_z[k] = d.z();
+        const int uc = std::min(u, W - 1), vc = std::min(v, H - 1);
+        lane_rx[k] = ray_x[uc], lane_ry[k] = ray_y[vc];
+        if (jitter_px) {
+          const Eigen::Vector2f& j = jitter_px[std::size_t(vc) * W + uc];
+          lane_rx[k] += float(j.x() / fx), lane_ry[k] += float(j.y() / fy);
+        }
+      }
+      // d = R * (x, y, 1) as Eigen's fixed-size product sums it; a loop that vectorizes.
+      for (int k = 0; k < 16; ++k) {
+        const float x = lane_rx[k], y = lane_ry[k];
+        rh.ray.org_x[k] = ox, rh.ray.org_y[k] = oy, rh.ray.org_z[k] = oz;
+        rh.ray.dir_x[k] = r00 * x + (r01 * y + r02);
+        rh.ray.dir_y[k] = r10 * x + (r11 * y + r12);
+        rh.ray.dir_z[k] = r20 * x + (r21 * y + r22);
         rh.ray.tnear[k] = 0.0f;
         rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
         rh.ray.time[k] = 0.0f;
@@ -297,62 +397,69 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
         rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
       }
       rtcIntersect16(valid, scene, &context, &rh);
-      for (int k = 0; k < 16; ++k) {
-        Hit& h = strip[std::size_t(k >> 2) * stride + tx * kTile + (k & 3)];
-        h.surface = rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID
-                        ? RTC_INVALID_GEOMETRY_ID
-                        : (instanced ? rh.hit.instID[0][k] : rh.hit.geomID[k]);
-        h.t = rh.ray.tfar[k];
-        h.ngx = rh.hit.Ng_x[k], h.ngy = rh.hit.Ng_y[k], h.ngz = rh.hit.Ng_z[k];
-        h.u = rh.hit.u[k], h.v = rh.hit.v[k];
-        h.prim = rh.hit.primID[k];
+      // Most packets lie on one flat-shaded surface: shade those as arrays.
+      const unsigned first = instanced ? rh.hit.instID[0][0] : rh.hit.geomID[0];
+      bool uniform = int(ty) * kTile + kTile <= H && tx * kTile + kTile <= W &&
+                     rh.hit.geomID[0] != RTC_INVALID_GEOMETRY_ID && shade[first].face_normals &&
+                     !shade[first].texture;
+      for (int k = 1; k < 16 && uniform; ++k)
+        uniform = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID &&
+                  (instanced ? rh.hit.instID[0][k] : rh.hit.geomID[k]) == first;
+      if (uniform) {
+        tile.shade(shade[first], rh, lane_rx, lane_ry, min_range, max_range);
+        // Locals: the byte stores below could otherwise alias them and force reloads.
+        const std::uint16_t tile_class = shade[first].class_id;
+        const std::uint16_t tile_instance = shade[first].instance_id;
+        const Rgb8 tile_rgb = shade[first].color;
+        const std::uint8_t tile_motion = shade[first].motion;
+        for (int r = 0; r < kTile; ++r) {
+          const std::size_t row = std::size_t(int(ty) * kTile + r) * W + std::size_t(tx * kTile);
+          for (int c = 0; c < kTile; ++c) {
+            const int k = r * kTile + c;
+            const std::size_t i = row + std::size_t(c);
+            gt_depth[i] = depth[i] = tile.depth[k];
+            points[i] = Eigen::Vector3f(tile.px[k], tile.py[k], tile.pz[k]);
+            normals[i] = Eigen::Vector3f(tile.nx[k], tile.ny[k], tile.nz[k]);
+            class_id[i] = tile_class;
+            instance_id[i] = tile_instance;
+            rgb[i] = tile_rgb;
+            motion_mask[i] = tile_motion | (previous_id ? away[previous_id[i]] : 0);
+          }
+        }
+        continue;
       }
-    }
-    // Raw pointers: stores through the byte-sized arrays would otherwise make the compiler
-    // reload every vector's data pointer after each store.
-    float* const depth = frame.depth.data();
-    float* const gt_depth = frame.gt_depth.data();
-    Eigen::Vector3f* const points = frame.points.data();
-    Eigen::Vector3f* const normals = frame.normals.data();
-    std::uint16_t* const class_id = frame.class_id.data();
-    std::uint16_t* const instance_id = frame.instance_id.data();
-    Rgb8* const rgb = frame.rgb.data();
-    const Eigen::Vector3f nan3 = Eigen::Vector3f::Constant(Frame::kInvalid);
-    for (int r = 0; r < kTile; ++r) {
-      const int v = int(ty) * kTile + r;
-      if (v >= H) break;
-      const Hit* row = strip.data() + std::size_t(r) * stride;
-      for (int u = 0; u < W; ++u) {
-        const Hit& h = row[u];
+      for (int k = 0; k < 16; ++k) {
+        if (!valid[k]) continue;
+        const int u = tx * kTile + (k & 3), v = int(ty) * kTile + (k >> 2);
         const std::size_t i = std::size_t(v) * W + u;
-        if (h.surface == RTC_INVALID_GEOMETRY_ID) {
+        const std::uint8_t was_here = previous_id ? away[previous_id[i]] : 0;
+        if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
           gt_depth[i] = depth[i] = Frame::kInvalid;
           points[i] = normals[i] = nan3;
           class_id[i] = instance_id[i] = 0;
           rgb[i] = Rgb8{0, 0, 0};
+          motion_mask[i] = was_here;
           continue;
         }
-        const Surface& s = surfaces[h.surface];
-        class_id[i] = s.object->class_id;
-        instance_id[i] = s.object->instance_id;
-        rgb[i] = s.object->color ? *s.object->color
-                 : s.sphere      ? s.part->mesh.base_color
-                                 : s.part->mesh.color_at(h.prim, h.u, h.v);
-        const float t = h.t;  // = depth, since the optical ray has z = 1
+        const unsigned surface = instanced ? rh.hit.instID[0][k] : rh.hit.geomID[k];
+        const Shade& sh = shade[surface];
+        const unsigned prim = rh.hit.primID[k];
+        class_id[i] = sh.class_id;
+        instance_id[i] = sh.instance_id;
+        rgb[i] = sh.texture ? sh.texture->color_at(prim, rh.hit.u[k], rh.hit.v[k]) : sh.color;
+        motion_mask[i] = sh.motion | was_here;
+        const float t = rh.ray.tfar[k];  // = depth, since the optical ray has z = 1
         if (t < min_range || t > max_range) {
           gt_depth[i] = depth[i] = Frame::kInvalid;
           points[i] = normals[i] = nan3;
           continue;
         }
-        const Eigen::Vector3f ray = ray_of(u, v);
+        const Eigen::Vector3f ray(lane_rx[k], lane_ry[k], 1.f);
         Eigen::Vector3f n;
-        if (s.face_normals && s.similarity) {
-          n = normal_to_camera[h.surface] * (*s.face_normals)[h.prim];
+        if (sh.face_normals) {
+          n = sh.face_to_camera * sh.face_normals[prim];
         } else {
-          // Embree reports Ng in the instanced mesh's frame, or in the world when flattened.
-          n = Eigen::Vector3f(h.ngx, h.ngy, h.ngz);
-          n = instanced ? Eigen::Vector3f(normal_to_camera[h.surface] * n)
-                        : Eigen::Vector3f(Rt * n);
+          n = sh.ng_to_camera * Eigen::Vector3f(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
           n *= 1.0f / std::sqrt(n.squaredNorm());
         }
         if (n.dot(ray) > 0) n = -n;  // surfaces are two-sided: face the camera

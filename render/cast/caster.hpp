@@ -2,7 +2,9 @@
 /// Embree ray casting of a World through a SensorModel: coherent 16-ray packets over 4x4
 /// screen tiles, spread over threads by rows of tiles.
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -28,6 +30,14 @@ struct CastOptions {
   CastStrategy strategy = CastStrategy::kInstanced;
 };
 
+/// What the ground-truth motion mask is made of (see Frame::motion): the previous frame's
+/// instance ids and which objects moved since. The cast fills the mask in the same pass as the
+/// labels.
+struct MotionReference {
+  const std::uint16_t* previous_instance_id = nullptr;  ///< per pixel, row-major
+  const std::uint8_t* moved = nullptr;  ///< per object (instance id - 1): 1 where it moved
+};
+
 class Caster {
  public:
   Caster(const World& world, CastOptions options = {});
@@ -39,13 +49,15 @@ class Caster {
   void update(double t);
 
   /// Casts one ray per pixel from the camera and fills the frame's noise-free arrays:
-  /// gt_depth and depth (equal), points, normals, class and instance ids, colours. Surfaces
+  /// gt_depth and depth (equal), points, normals, class and instance ids, colours, and the
+  /// motion mask (all 0 without `motion`). Surfaces
   /// nearer than min_range or farther than max_range return no depth but keep their labels.
   /// With `jitter` (one (du, dv) per pixel, in pixels), pixel (u, v) samples the scene along
   /// the ray through (u + du, v + dv) instead: the lateral noise of a structured-light sensor.
   /// Depth stays the z of the hit; points are the hit in the optical frame.
   void cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from_camera, Frame& frame,
-            const std::vector<Eigen::Vector2f>* jitter = nullptr) const;
+            const std::vector<Eigen::Vector2f>* jitter = nullptr,
+            const MotionReference* motion = nullptr) const;
 
   /// For each i with valid[i], whether the segment from from[i] to to[i] (world frame) is
   /// blocked by any surface (used for projector shadows). Runs in 16-ray packets.

@@ -59,7 +59,13 @@ void SequenceRenderer::render(int index, Frame& frame) {
 
   const double t = spec_.frame_time(index);
   caster_->update(t);
-  caster_->cast(spec_.sensor, world_.camera_at(t), frame);
+  // The cast fills the motion flags from this frame's and the previous frame's instance ids;
+  // this frame's ids are then kept for the next call.
+  const MotionReference reference{cached_ids_.data(), moved.data()};
+  caster_->cast(spec_.sensor, world_.camera_at(t), frame, nullptr,
+                any_moved ? &reference : nullptr);
+  cached_ids_.assign(frame.instance_id.begin(), frame.instance_id.end());
+  cached_index_ = index;
   frame.index = index;
   frame.time = t;
   if (spec_.noise.enabled()) noise_.apply(frame, *caster_, spec_.seed);
@@ -67,22 +73,6 @@ void SequenceRenderer::render(int index, Frame& frame) {
     const WorldObject& obj = world_.objects()[o];
     frame.objects.push_back({obj.name, obj.instance_id, obj.pose_at(t), moved[o] != 0});
   }
-
-  // One pass: the motion flags from this frame's and the previous frame's instance ids, and
-  // this frame's ids kept for the next call.
-  cached_ids_.resize(frame.size());
-  const auto was_moving = [&](std::uint16_t id) { return id != 0 && moved[id - 1]; };
-  parallel_for_chunks(frame.size(), options_.threads, 1 << 14, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {
-      const std::uint16_t now = frame.instance_id[i];
-      frame.motion[i] = any_moved
-                            ? std::uint8_t((was_moving(now) ? Frame::kMovedHere : 0) |
-                                           (was_moving(cached_ids_[i]) ? Frame::kMovedAway : 0))
-                            : std::uint8_t(0);
-      cached_ids_[i] = now;
-    }
-  });
-  cached_index_ = index;
 }
 
 }  // namespace kinsim
