@@ -471,40 +471,109 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
   });
 }
 
+namespace {
+
+/// The one occlusion path: `fill(p, rays, valid)` sets up packet p's active lanes and returns
+/// whether it has any, `done(p, rays, valid)` reads the result (Embree sets tfar = -inf where
+/// a segment is blocked). The packets are flagged incoherent: the segments share no origin,
+/// and Embree 3.13's coherent packet path on AVX-512 has been seen to spin forever on such
+/// rays.
+template <typename Fill, typename Done>
+void trace_occlusion_packets(RTCScene scene, std::size_t packets, int threads, std::size_t grain,
+                             Fill&& fill, Done&& done) {
+  parallel_for_chunks(packets, threads, grain, [&](std::size_t b, std::size_t e) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    alignas(64) RTCRay16 r;
+    alignas(64) int valid[16];
+    for (std::size_t p = b; p < e; ++p) {
+      for (int k = 0; k < 16; ++k) {
+        // Inactive lanes still hold finite data that can hit nothing (mask 0).
+        valid[k] = 0;
+        r.org_x[k] = r.org_y[k] = r.org_z[k] = 0.f;
+        r.dir_x[k] = 1.f, r.dir_y[k] = r.dir_z[k] = 0.f;
+        r.tnear[k] = 0.f, r.tfar[k] = 0.f, r.time[k] = 0.f;
+        r.mask[k] = 0u, r.id[k] = unsigned(k), r.flags[k] = 0;
+      }
+      if (!fill(p, r, valid)) continue;
+      rtcOccluded16(valid, scene, &context, &r);
+      done(p, r, valid);
+    }
+  });
+}
+
+/// Lane k of a packet as the segment from `from` to `to`.
+inline void set_segment(RTCRay16& r, int k, const Eigen::Vector3f& from,
+                        const Eigen::Vector3f& to) {
+  const Eigen::Vector3f d = to - from;
+  r.org_x[k] = from.x(), r.org_y[k] = from.y(), r.org_z[k] = from.z();
+  r.dir_x[k] = d.x(), r.dir_y[k] = d.y(), r.dir_z[k] = d.z();
+  r.tnear[k] = 1e-4f;  // leave the surface the segment starts on
+  r.tfar[k] = 1.0f;    // end at `to`
+  r.mask[k] = 0xFFFFFFFFu;
+}
+
+}  // namespace
+
 void Caster::occluded(const std::vector<Eigen::Vector3f>& from,
                       const std::vector<Eigen::Vector3f>& to,
                       const std::vector<std::uint8_t>& valid_in,
                       std::vector<std::uint8_t>& blocked) const {
   const std::size_t n = from.size();
   blocked.assign(n, 0);
-  const std::size_t packets = (n + 15) / 16;
-  const RTCScene scene = impl_->top;
-  parallel_for_chunks(packets, impl_->options.threads, 64, [&](std::size_t b, std::size_t e) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRay16 r;
-    alignas(64) int valid[16];
-    for (std::size_t p = b; p < e; ++p) {
-      for (int k = 0; k < 16; ++k) {
-        const std::size_t i = p * 16 + k;
-        valid[k] = (i < n && valid_in[i]) ? -1 : 0;
-        if (!valid[k]) continue;
-        const Eigen::Vector3f d = to[i] - from[i];
-        r.org_x[k] = from[i].x(), r.org_y[k] = from[i].y(), r.org_z[k] = from[i].z();
-        r.dir_x[k] = d.x(), r.dir_y[k] = d.y(), r.dir_z[k] = d.z();
-        r.tnear[k] = 1e-4f;  // leave the surface the segment starts on
-        r.tfar[k] = 1.0f;
-        r.time[k] = 0.0f;
-        r.mask[k] = 0xFFFFFFFFu;
-        r.id[k] = unsigned(k);
-        r.flags[k] = 0;
-      }
-      rtcOccluded16(valid, scene, &context, &r);
-      for (int k = 0; k < 16; ++k)
-        if (valid[k] && r.tfar[k] < 0) blocked[p * 16 + k] = 1;  // Embree sets tfar = -inf
-    }
-  });
+  trace_occlusion_packets(
+      impl_->top, (n + 15) / 16, impl_->options.threads, 64,
+      [&](std::size_t p, RTCRay16& r, int* valid) {
+        bool any = false;
+        for (int k = 0; k < 16; ++k) {
+          const std::size_t i = p * 16 + std::size_t(k);
+          if (i >= n || !valid_in[i]) continue;
+          set_segment(r, k, from[i], to[i]);
+          valid[k] = -1, any = true;
+        }
+        return any;
+      },
+      [&](std::size_t p, const RTCRay16& r, const int* valid) {
+        for (int k = 0; k < 16; ++k)
+          if (valid[k] && r.tfar[k] < 0) blocked[p * 16 + std::size_t(k)] = 1;
+      });
+}
+
+void Caster::occluded_towards(const Eigen::Isometry3d& world_from_camera,
+                              const Eigen::Vector3f& target, int width, int height,
+                              const std::vector<Eigen::Vector3f>& points,
+                              std::vector<std::uint8_t>& lit) const {
+  const Eigen::Affine3f to_world(world_from_camera.matrix().cast<float>());
+  const Eigen::Vector3f target_world = to_world * target;
+  const std::size_t tiles_x = std::size_t((width + kTile - 1) / kTile);
+  const std::size_t tiles_y = std::size_t((height + kTile - 1) / kTile);
+  std::uint8_t* const lit_px = lit.data();
+  const Eigen::Vector3f* const point = points.data();
+  // Packet p is tile (p % tiles_x, p / tiles_x); a strip of tiles is one task.
+  auto pixel_of = [&](std::size_t p, int k, std::size_t* i) {
+    const int u = int(p % tiles_x) * kTile + (k & 3), v = int(p / tiles_x) * kTile + (k >> 2);
+    *i = std::size_t(v) * std::size_t(width) + std::size_t(u);
+    return u < width && v < height;
+  };
+  trace_occlusion_packets(
+      impl_->top, tiles_x * tiles_y, impl_->options.threads, tiles_x,
+      [&](std::size_t p, RTCRay16& r, int* valid) {
+        bool any = false;
+        for (int k = 0; k < 16; ++k) {
+          std::size_t i;
+          if (!pixel_of(p, k, &i) || !lit_px[i]) continue;
+          set_segment(r, k, to_world * point[i], target_world);
+          valid[k] = -1, any = true;
+        }
+        return any;
+      },
+      [&](std::size_t p, const RTCRay16& r, const int* valid) {
+        for (int k = 0; k < 16; ++k) {
+          std::size_t i;
+          if (valid[k] && r.tfar[k] < 0 && pixel_of(p, k, &i)) lit_px[i] = 0;
+        }
+      });
 }
 
 }  // namespace kinsim

@@ -60,9 +60,18 @@ class Caster {
             const MotionReference* motion = nullptr) const;
 
   /// For each i with valid[i], whether the segment from from[i] to to[i] (world frame) is
-  /// blocked by any surface (used for projector shadows). Runs in 16-ray packets.
+  /// blocked by any surface. Runs in 16-ray packets.
   void occluded(const std::vector<Eigen::Vector3f>& from, const std::vector<Eigen::Vector3f>& to,
                 const std::vector<std::uint8_t>& valid, std::vector<std::uint8_t>& blocked) const;
+
+  /// Shadows of a point light or projector at `target` (optical frame of world_from_camera):
+  /// for each pixel i of a width x height image with lit[i] set, whether the segment from
+  /// points[i] (the pixel's hit, optical frame) to the target is blocked; blocked pixels get
+  /// lit[i] = 0. Traced as occluded() traces, in 16-ray packets over 4x4 tiles, as coherent as
+  /// the camera's own rays.
+  void occluded_towards(const Eigen::Isometry3d& world_from_camera, const Eigen::Vector3f& target,
+                        int width, int height, const std::vector<Eigen::Vector3f>& points,
+                        std::vector<std::uint8_t>& lit) const;
 
   /// The committed Embree scene (an RTCScene), for benchmarks that trace it directly.
   void* embree_scene() const;

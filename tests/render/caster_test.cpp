@@ -232,5 +232,83 @@ objects:
   EXPECT_LT(differ, 20);  // float round-off at silhouettes only
 }
 
+/// A 1 m square wall in the plane world x = 2 (|y|, |z| <= 0.5), nothing else.
+const char* kWallAtTwoMetres = R"(
+objects:
+  - name: wall
+    shape: {type: plane, size: [1, 1]}
+    pose: {position: [2, 0, 0], rotation_deg: [0, 90, 0]}
+)";
+
+TEST(Caster, SegmentsAreBlockedExactlyWhereTheyCrossTheWall) {
+  SequenceRenderer r(parse_scene(std::string(kCamera) + kWallAtTwoMetres, "test.yaml", "."));
+  r.caster().update(0.0);
+  // Incoherent segments (random origins and directions, the case a coherent packet flag does
+  // not suit), each checked against where it meets the plane x = 2.
+  std::vector<Eigen::Vector3f> from, to;
+  std::vector<std::uint8_t> valid, expected;
+  std::uint64_t state = 12345;
+  auto uniform = [&](float lo, float hi) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * float(state >> 40) * 0x1p-24f;
+  };
+  for (int k = 0; k < 1000; ++k) {
+    const Eigen::Vector3f a(uniform(0, 4), uniform(-1, 1), uniform(-1, 1));
+    const Eigen::Vector3f b(uniform(0, 4), uniform(-1, 1), uniform(-1, 1));
+    const float s = (2 - a.x()) / (b.x() - a.x());  // where the line meets x = 2
+    const Eigen::Vector3f hit = a + s * (b - a);
+    // Keep clear of the wall's edges and of the segment's ends, where float rounding decides.
+    if (std::abs(std::abs(hit.y()) - 0.5f) < 1e-3f || std::abs(std::abs(hit.z()) - 0.5f) < 1e-3f ||
+        std::abs(a.x() - 2) < 1e-2f || std::abs(b.x() - 2) < 1e-2f)
+      continue;
+    from.push_back(a), to.push_back(b), valid.push_back(k % 7 != 0);
+    expected.push_back(valid.back() && s > 0 && s < 1 && std::abs(hit.y()) < 0.5f &&
+                       std::abs(hit.z()) < 0.5f);
+  }
+  std::vector<std::uint8_t> blocked;
+  r.caster().occluded(from, to, valid, blocked);
+  ASSERT_EQ(blocked.size(), expected.size());
+  int crossing = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(blocked[i], expected[i]) << i;
+    crossing += expected[i];
+  }
+  EXPECT_GT(crossing, 50);  // both outcomes are exercised
+  EXPECT_LT(crossing, int(expected.size()) - 50);
+}
+
+TEST(Caster, OccludedTowardsATargetMatchesTheGeometry) {
+  // Every pixel's "hit" is a point on the plane 3 m ahead (optical z = 3), the target sits at
+  // the camera: segments through the 1 m wall at 2 m are blocked, and only those.
+  SequenceRenderer r(parse_scene(std::string(kCamera) + kWallAtTwoMetres, "test.yaml", "."));
+  r.caster().update(0.0);
+  const SensorModel s = SensorModel::kinect_qvga();
+  const Eigen::Isometry3d pose = r.world().camera_at(0.0);
+  std::vector<Eigen::Vector3f> points(std::size_t(s.pixel_count()));
+  std::vector<std::uint8_t> lit(points.size());
+  for (int v = 0; v < s.height; ++v)
+    for (int u = 0; u < s.width; ++u) {
+      const std::size_t i = std::size_t(v) * s.width + u;
+      points[i] = s.ray(float(u), float(v)) * 3.0f;
+      lit[i] = (u + v) % 5 != 0;  // unlit pixels are not traced and stay unlit
+    }
+  const std::vector<std::uint8_t> before = lit;
+  r.caster().occluded_towards(pose, Eigen::Vector3f::Zero(), s.width, s.height, points, lit);
+  int blocked = 0;
+  for (int v = 0; v < s.height; ++v)
+    for (int u = 0; u < s.width; ++u) {
+      const std::size_t i = std::size_t(v) * s.width + u;
+      // Optical (x, y) on the plane z = 2 along the segment to the camera: world y = -x, z = -y.
+      const Eigen::Vector3f at_wall = points[i] * (2.0f / 3.0f);
+      if (std::abs(std::abs(at_wall.x()) - 0.5f) < 1e-2f ||
+          std::abs(std::abs(at_wall.y()) - 0.5f) < 1e-2f)
+        continue;  // the wall's edge
+      const bool behind_wall = std::abs(at_wall.x()) < 0.5f && std::abs(at_wall.y()) < 0.5f;
+      EXPECT_EQ(lit[i], before[i] && !behind_wall) << u << "," << v;
+      blocked += before[i] && behind_wall;
+    }
+  EXPECT_GT(blocked, 1000);
+}
+
 }  // namespace
 }  // namespace kinsim
