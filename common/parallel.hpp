@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <thread>
 
 #include <tbb/blocked_range.h>
@@ -19,6 +22,18 @@ inline int resolve_threads(int threads) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+/// The task arena of `threads` threads, made on first use and kept: making one per loop costs
+/// tens of microseconds, and a rendered frame runs several loops. Never destroyed, so loops
+/// that run while the program exits still find theirs.
+inline tbb::task_arena& arena_of(int threads) {
+  static std::mutex mutex;
+  static auto* arenas = new std::map<int, std::unique_ptr<tbb::task_arena>>();
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::unique_ptr<tbb::task_arena>& arena = (*arenas)[threads];
+  if (!arena) arena = std::make_unique<tbb::task_arena>(threads);
+  return *arena;
+}
+
 /// Calls body(begin, end) over disjoint chunks of [0, count) on `threads` threads.
 template <typename Body>
 void parallel_for_chunks(std::size_t count, int threads, std::size_t grain, Body&& body) {
@@ -28,8 +43,7 @@ void parallel_for_chunks(std::size_t count, int threads, std::size_t grain, Body
     body(std::size_t{0}, count);
     return;
   }
-  tbb::task_arena arena(n);
-  arena.execute([&] {
+  arena_of(n).execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, std::max<std::size_t>(1, grain)),
                       [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
   });
