@@ -1,0 +1,47 @@
+#include "meshes/procedural/procedural_model.hpp"
+
+#include <stdexcept>
+
+#include "meshes/procedural/furniture_bookshelf.hpp"
+#include "meshes/procedural/furniture_chair.hpp"
+#include "meshes/procedural/furniture_table.hpp"
+#include "meshes/procedural/shape_classes.hpp"
+
+namespace kinsim::procedural {
+
+const std::vector<std::string>& generator_names() {
+  static const std::vector<std::string> names = {"chair",  "table", "bookshelf", "plane",
+                                                 "corner", "edge",  "cylinder",  "sphere",
+                                                 "cone",   "torus"};
+  return names;
+}
+
+bool has_generator(std::string_view name) {
+  for (const auto& n : generator_names())
+    if (n == name) return true;
+  return false;
+}
+
+Model generate_model(std::string_view name, std::uint64_t seed) {
+  ShapeClass shape;
+  if (shape_class_from_name(name, &shape)) return build_shape(shape, seed);
+  ModelPart part;
+  if (name == "chair")
+    part.mesh = build_chair(draw_chair(seed));
+  else if (name == "table")
+    part.mesh = build_table(draw_table(seed));
+  else if (name == "bookshelf")
+    part.mesh = build_bookshelf(draw_bookshelf(seed));
+  else {
+    std::string list;
+    for (const auto& n : generator_names()) list += (list.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown generator '" + std::string(name) +
+                                "' (expected one of: " + list + ")");
+  }
+  Model m;
+  m.source = std::string(name) + " --seed " + std::to_string(seed);
+  m.parts.push_back(std::move(part));
+  return m;
+}
+
+}  // namespace kinsim::procedural
