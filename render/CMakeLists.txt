@@ -32,6 +32,7 @@ file(READ ${PROJECT_SOURCE_DIR}/scenes/default.yaml KINSIM_DEFAULT_SCENE)
 configure_file(scene/default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp @ONLY)
 target_sources(kinsim_render_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 kinsim_render_part(cast cast/*.cpp noise/*.cpp sequence/*.cpp)
+kinsim_render_part(dataset dataset/*.cpp)
 
 set(objects)
 foreach(part ${KINSIM_RENDER_PARTS})
@@ -44,8 +45,10 @@ set_target_properties(kinsim_render PROPERTIES EXPORT_NAME render OUTPUT_NAME ki
 target_link_libraries(kinsim_render PUBLIC kinsim::common Eigen3::Eigen
   PRIVATE ${KINSIM_RENDER_DEPS})
 install(TARGETS kinsim_render EXPORT kinsimTargets)
-# import_detail.hpp and gltf_accessor.hpp are the mesh importers' private helpers.
+# import_detail.hpp and gltf_accessor.hpp are the mesh importers' private helpers, yaml_reader.hpp
+# the YAML loaders'.
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/render FILES_MATCHING PATTERN "*.hpp"
-  PATTERN "import_detail.hpp" EXCLUDE PATTERN "gltf_accessor.hpp" EXCLUDE)
+  PATTERN "import_detail.hpp" EXCLUDE PATTERN "gltf_accessor.hpp" EXCLUDE
+  PATTERN "yaml_reader.hpp" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/meshes/procedural/
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/meshes/procedural FILES_MATCHING PATTERN "*.hpp")

@@ -35,6 +35,17 @@ kinsim_test_folder(kinsim_noise_tests noise kinsim::render)
 if(TARGET kinsim_noise_tests)
   add_dependencies(kinsim_noise_tests kinsim)
 endif()
+kinsim_test_folder(kinsim_dataset_tests dataset kinsim::render nlohmann_json::nlohmann_json)
+if(TARGET kinsim_dataset_tests)
+  add_dependencies(kinsim_dataset_tests kinsim)
+endif()
+# A real one-node Slurm cluster runs the README's job array (needs root, slurm-wlm and munge;
+# select with `ctest -L slurm`, leave out with `-LE slurm`).
+add_test(NAME dataset_slurm_array
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dataset/slurm_array_test.sh $<TARGET_FILE:kinsim>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(dataset_slurm_array PROPERTIES LABELS "slurm;integration" TIMEOUT 400
+  RUN_SERIAL TRUE)
 add_subdirectory(reference)
 
 # The installed CMake package, used by a separate project (examples/).

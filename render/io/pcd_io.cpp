@@ -61,14 +61,13 @@ inline char* put(char* out, const void* value, std::size_t size) {
 
 }  // namespace
 
-void write_frame_pcd(const std::filesystem::path& file, const Frame& frame,
-                     const Eigen::Isometry3d& viewpoint) {
+std::string frame_pcd_bytes(const Frame& frame, const Eigen::Isometry3d& viewpoint) {
   const std::size_t width = static_cast<std::size_t>(std::max(frame.width(), 0));
   const std::size_t height = static_cast<std::size_t>(std::max(frame.height(), 0));
   const std::size_t n = width * height;
   if (frame.points.size() != n || frame.rgb.size() != n || frame.instance_id.size() != n)
-    throw std::runtime_error(file.string() + ": frame arrays do not match its " +
-                             std::to_string(width) + "x" + std::to_string(height) + " sensor");
+    throw std::runtime_error("frame arrays do not match its " + std::to_string(width) + "x" +
+                             std::to_string(height) + " sensor");
 
   // PointXYZRGBL registers its colour as uint32 "rgba".
   std::string bytes = header(" x y z rgba label", " F F F U U", width, height, viewpoint);
@@ -83,15 +82,26 @@ void write_frame_pcd(const std::filesystem::path& file, const Frame& frame,
     out = put(out, &rgba, 4);
     out = put(out, &label, 4);
   }
+  return bytes;
+}
+
+void write_frame_pcd(const std::filesystem::path& file, const Frame& frame,
+                     const Eigen::Isometry3d& viewpoint) {
+  std::string bytes;
+  try {
+    bytes = frame_pcd_bytes(frame, viewpoint);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
   write_file_atomic(file, bytes);
 }
 
-void write_points_pcd(const std::filesystem::path& file, const PointSet& points) {
+std::string points_pcd_bytes(const PointSet& points) {
   const std::size_t n = points.size();
   const bool has_rgb = !points.colors.empty();
   const bool has_normals = !points.normals.empty();
   if ((has_rgb && points.colors.size() != n) || (has_normals && points.normals.size() != n))
-    throw std::runtime_error(file.string() + ": colours or normals do not match the points");
+    throw std::runtime_error("colours or normals do not match the points");
 
   // The layouts of PointXYZ, PointXYZRGB, PointNormal and PointXYZRGBNormal. Their colour is
   // float "rgb", which PCL nevertheless declares as TYPE U.
@@ -120,6 +130,16 @@ void write_points_pcd(const std::filesystem::path& file, const PointSet& points)
       out = put(out, points.normals[i].data(), 3 * sizeof(float));
       out = put(out, &curvature, 4);
     }
+  }
+  return bytes;
+}
+
+void write_points_pcd(const std::filesystem::path& file, const PointSet& points) {
+  std::string bytes;
+  try {
+    bytes = points_pcd_bytes(points);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
   }
   write_file_atomic(file, bytes);
 }

@@ -3,6 +3,7 @@
 /// pcl_viewer and Open3D read the files unchanged. Writes are atomic.
 
 #include <filesystem>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -17,9 +18,13 @@ namespace kinsim {
 /// label = frame.instance_id. VIEWPOINT is `viewpoint` (translation, then quaternion w x y z).
 void write_frame_pcd(const std::filesystem::path& file, const Frame& frame,
                      const Eigen::Isometry3d& viewpoint = Eigen::Isometry3d::Identity());
+/// The same file's bytes, for writers that hash before they write.
+std::string frame_pcd_bytes(const Frame& frame,
+                            const Eigen::Isometry3d& viewpoint = Eigen::Isometry3d::Identity());
 
 /// Unorganized cloud (height 1), DATA binary, FIELDS x y z, then rgb if colours are present,
 /// then normal_x normal_y normal_z curvature if normals are present (PointXYZRGBNormal order).
 void write_points_pcd(const std::filesystem::path& file, const PointSet& points);
+std::string points_pcd_bytes(const PointSet& points);
 
 }  // namespace kinsim

@@ -44,9 +44,21 @@ Model primitive_model(const ShapeSpec& s) {
   return m;
 }
 
-World World::build(const SceneSpec& spec, std::vector<std::string>* warnings) {
+World World::assemble(std::vector<WorldObject> objects, Trajectory camera) {
   World w;
-  w.camera_ = spec.camera.trajectory;
+  w.camera_ = std::move(camera);
+  for (WorldObject& obj : objects) {
+    auto cls = std::find(w.classes_.begin(), w.classes_.end(), obj.class_name);
+    if (cls == w.classes_.end()) cls = w.classes_.insert(w.classes_.end(), obj.class_name);
+    obj.class_id = static_cast<std::uint16_t>(cls - w.classes_.begin() + 1);
+    obj.instance_id = static_cast<std::uint16_t>(w.objects_.size() + 1);
+    w.objects_.push_back(std::move(obj));
+  }
+  return w;
+}
+
+World World::build(const SceneSpec& spec, std::vector<std::string>* warnings) {
+  std::vector<WorldObject> objects;
   std::map<std::filesystem::path, std::shared_ptr<const Model>> meshes;
   for (const ObjectSpec& o : spec.objects) {
     WorldObject obj;
@@ -69,13 +81,9 @@ World World::build(const SceneSpec& spec, std::vector<std::string>* warnings) {
       }
       obj.model = cached;
     }
-    auto cls = std::find(w.classes_.begin(), w.classes_.end(), o.class_name);
-    if (cls == w.classes_.end()) cls = w.classes_.insert(w.classes_.end(), o.class_name);
-    obj.class_id = static_cast<std::uint16_t>(cls - w.classes_.begin() + 1);
-    obj.instance_id = static_cast<std::uint16_t>(w.objects_.size() + 1);
-    w.objects_.push_back(std::move(obj));
+    objects.push_back(std::move(obj));
   }
-  return w;
+  return assemble(std::move(objects), spec.camera.trajectory);
 }
 
 }  // namespace kinsim

@@ -36,6 +36,9 @@ class World {
   /// SceneError "<scene>:<line>: <mesh error>" when a mesh cannot be used; warnings (dropped
   /// triangles) are appended to `warnings`.
   static World build(const SceneSpec& spec, std::vector<std::string>* warnings = nullptr);
+  /// A world of objects whose models are already made (generated ones, a dataset's rig).
+  /// Ids are assigned as build() assigns them: classes by first appearance, instances by order.
+  static World assemble(std::vector<WorldObject> objects, Trajectory camera);
 
   const std::vector<WorldObject>& objects() const { return objects_; }
   const std::vector<std::string>& classes() const { return classes_; }

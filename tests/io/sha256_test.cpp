@@ -77,3 +77,18 @@ TEST(Sha256, MissingFileNamesIt) {
 
 }  // namespace
 }  // namespace kinsim
+
+TEST(Sha256, HardwareRoundsEqualPortableRounds) {
+  // Every length around the block and padding boundaries, fed whole and in uneven pieces.
+  std::string data(5000, '\0');
+  std::uint32_t x = 12345;
+  for (char& c : data) c = static_cast<char>((x = x * 1664525u + 1013904223u) >> 24);
+  for (std::size_t n : {0, 1, 55, 56, 63, 64, 65, 119, 120, 127, 128, 129, 1000, 4096, 5000}) {
+    const std::string_view part(data.data(), n);
+    kinsim::Sha256 fast, portable(kinsim::Sha256::Implementation::kPortable);
+    for (std::size_t at = 0; at < n; at += 77) fast.update(part.substr(at, 77));
+    portable.update(part);
+    EXPECT_EQ(fast.hex_digest(), portable.hex_digest()) << n;
+  }
+  std::printf("SHA extensions %s\n", kinsim::Sha256::hardware_accelerated() ? "used" : "absent");
+}

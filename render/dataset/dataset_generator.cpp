@@ -1,0 +1,326 @@
+#include "render/dataset/dataset_generator.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "common/parallel.hpp"
+#include "render/dataset/dataset_manifest.hpp"
+#include "render/dataset/model_stage.hpp"
+#include "render/io/atomic_file.hpp"
+#include "render/io/pcd_io.hpp"
+#include "render/io/sha256.hpp"
+#include "render/noise/noise_config_json.hpp"
+
+#ifndef KINSIM_VERSION
+#define KINSIM_VERSION "0.0.0"
+#endif
+
+namespace kinsim {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json pose_json(const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond q(pose.rotation());
+  const Eigen::Vector3d t = pose.translation();
+  return {{"position", {t.x(), t.y(), t.z()}}, {"orientation_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+json sensor_json(const SensorModel& s) {
+  return {{"name", s.name},
+          {"width", s.width},
+          {"height", s.height},
+          {"fx", s.fx},
+          {"fy", s.fy},
+          {"cx", s.cx},
+          {"cy", s.cy},
+          {"baseline", s.baseline},
+          {"min_range", s.min_range},
+          {"max_range", s.max_range}};
+}
+
+/// Appends finished samples' manifest lines, one write(2) per line, so a killed run leaves at
+/// most its last line cut (read_manifest skips it).
+class Journal {
+ public:
+  explicit Journal(const fs::path& file) : file_(file) {
+    fs::create_directories(file.parent_path());
+    fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error(file.string() + ": cannot open: " + std::strerror(errno));
+    // A line cut by a kill stays cut, but the next one starts on a line of its own.
+    std::error_code ec;
+    const auto size = fs::file_size(file, ec);
+    if (!ec && size > 0) {
+      std::ifstream in(file, std::ios::binary);
+      in.seekg(static_cast<std::streamoff>(size) - 1);
+      if (in.get() != '\n') append("");
+    }
+  }
+  ~Journal() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  void append(const std::string& line) {
+    const std::string text = line + "\n";  // an empty line ends a cut one
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (::write(fd_, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
+      throw std::runtime_error(file_.string() + ": cannot write: " + std::strerror(errno));
+  }
+  void remove() {
+    ::close(fd_);
+    fd_ = -1;
+    fs::remove(file_);
+    std::error_code ec;
+    fs::remove(file_.parent_path(), ec);  // only if no other shard's journal is left
+  }
+
+ private:
+  fs::path file_;
+  int fd_ = -1;
+  std::mutex mutex_;
+};
+
+/// What one worker keeps between samples: the stage of its current instance, a frame, the
+/// noise models.
+struct Worker {
+  std::unique_ptr<ModelStage> stage;
+  Frame frame;
+  NoiseModel none{*NoiseConfig::preset("none")};
+  NoiseModel kinect{*NoiseConfig::preset("kinect")};
+};
+
+struct SampleFiles {
+  std::string frame_path, object_path;
+};
+
+SampleFiles sample_files(const DatasetSample& s) {
+  return {"samples/" + s.key + ".pcd", "samples/" + s.key + ".object.pcd"};
+}
+
+/// Writes `bytes` to dir/relative and returns its manifest entry.
+json write_hashed(const fs::path& dir, const std::string& relative, const std::string& bytes) {
+  write_file_atomic(dir / relative, bytes);
+  return {{"path", relative}, {"sha256", sha256_hex(bytes)}, {"bytes", bytes.size()}};
+}
+
+std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, const DatasetSample& s,
+                          const fs::path& dir, Worker& w) {
+  const DatasetInstance& inst = plan.instances[s.instance];
+  if (!w.stage || w.stage->instance() != s.instance)
+    w.stage = std::make_unique<ModelStage>(inst, spec.floor);
+  const SensorModel& sensor = spec.sensors[s.sensor];
+  const Eigen::Isometry3d camera =
+      w.stage->camera(s.azimuth_deg, s.distance, spec.views.sensor_height);
+  const std::uint64_t seed = sample_seed(spec.seed, s.key);
+  const NoiseModel* noise = inst.noise == "kinect" ? &w.kinect : &w.none;
+  w.stage->render(sensor, camera, noise, seed, w.frame);
+  const Frame& f = w.frame;
+
+  // The object's cloud: its labelled pixels that returned depth.
+  PointSet object;
+  std::size_t pixels = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f.instance_id[i] != ModelStage::kObjectLabel) continue;
+    ++pixels;
+    if (!std::isfinite(f.depth[i])) continue;
+    object.points.push_back(f.points[i]);
+    object.colors.push_back(f.rgb[i]);
+  }
+  const SampleFiles files = sample_files(s);
+  json record;
+  record["index"] = s.index;
+  record["key"] = s.key;
+  record["instance"] = inst.key;
+  record["instance_id"] = inst.instance_id;
+  record["class"] = inst.class_name;
+  record["class_id"] = inst.class_id;
+  record["split"] = inst.split;
+  record["source"] = inst.source;
+  record["sensor"] = sensor.name;
+  record["noise"] = inst.noise;
+  record["noise_seed"] = seed;
+  record["view"] = {{"azimuth_deg", s.azimuth_deg},
+                    {"distance", s.distance},
+                    {"sensor_height", spec.views.sensor_height}};
+  record["camera_pose"] = pose_json(camera);
+  const Eigen::Isometry3d object_pose = Eigen::Isometry3d::Identity();
+  record["object_pose"] = pose_json(object_pose);
+  record["object_in_camera"] = pose_json(camera.inverse() * object_pose);
+  record["object_pixels"] = pixels;
+  record["object_points"] = object.size();
+  record["files"] = {write_hashed(dir, files.frame_path, frame_pcd_bytes(f)),
+                     write_hashed(dir, files.object_path, points_pcd_bytes(object))};
+  return record.dump();
+}
+
+/// Every record already in the folder, by key: the final manifest, shard parts, journals.
+std::map<std::string, ManifestRecord> previous_records(const fs::path& dir) {
+  std::map<std::string, ManifestRecord> out;
+  std::vector<fs::path> files;
+  if (fs::exists(dir / dataset_layout::kManifest)) files.push_back(dir / dataset_layout::kManifest);
+  for (const char* sub : {dataset_layout::kParts, dataset_layout::kJournal}) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir / sub, ec))
+      if (e.path().extension() == ".jsonl") files.push_back(e.path());
+  }
+  for (const fs::path& f : files)
+    for (ManifestRecord& r : read_manifest(f)) out.emplace(r.key, std::move(r));
+  return out;
+}
+
+void prepare_folder(const fs::path& dir, const std::string& description) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw std::runtime_error(dir.string() + ": cannot create the output folder: " +
+                             (ec ? ec.message() : "not a folder"));
+  const fs::path file = dir / dataset_layout::kDescription;
+  if (fs::exists(file)) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (text.str() != description)
+      throw std::runtime_error(dir.string() +
+                               ": holds another dataset (its dataset.json differs: another spec, "
+                               "seed or kinsim version); choose another --out");
+    return;
+  }
+  write_file_atomic(file, description);
+}
+
+}  // namespace
+
+std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan) {
+  json d;
+  d["format"] = "kinsim-dataset-1";
+  d["kinsim_version"] = KINSIM_VERSION;
+  d["description"] = spec.description;
+  d["spec_sha256"] = sha256_hex(spec.text);
+  d["seed"] = spec.seed;
+  d["num_samples"] = plan.samples.size();
+  json sensors = json::array();
+  for (const auto& s : spec.sensors) sensors.push_back(sensor_json(s));
+  d["sensors"] = sensors;
+  d["views"] = {{"azimuths_deg", spec.views.azimuths_deg},
+                {"distances", spec.views.distances},
+                {"sensor_height", spec.views.sensor_height},
+                {"floor", spec.floor}};
+  d["noise"] = {{"none", noise_config_json(*NoiseConfig::preset("none"))},
+                {"kinect", noise_config_json(*NoiseConfig::preset("kinect"))}};
+  json classes = json::array();
+  for (std::size_t c = 0; c < plan.classes.size(); ++c)
+    classes.push_back({{"id", c + 1}, {"name", plan.classes[c]}});
+  d["classes"] = classes;
+  json instances = json::array();
+  for (const auto& i : plan.instances)
+    instances.push_back({{"id", i.instance_id},
+                         {"key", i.key},
+                         {"class", i.class_name},
+                         {"class_id", i.class_id},
+                         {"split", i.split},
+                         {"noise", i.noise},
+                         {"source", i.source}});
+  d["instances"] = instances;
+  d["labels"] = {{"0", "nothing hit"}, {"1", "the object"}, {"2", "the floor"}};
+  d["files"] = {
+      {"<key>.pcd",
+       "the organized frame: binary PCD, PCL PointXYZRGBL (x y z rgba label), NaN = no return"},
+      {"<key>.object.pcd",
+       "the object's points (label 1 with depth): binary PCD, PCL PointXYZRGB, unorganized"}};
+  d["conventions"] = {{"world", "right-handed, z up, metres; the object stands at the origin"},
+                      {"cloud", "optical frame: x right, y down, z forward"},
+                      {"camera_pose", "optical frame in the world"},
+                      {"object_in_camera", "object frame in the optical frame"},
+                      {"azimuth", "degrees, 0 = camera on +x, counter-clockwise from above"},
+                      {"distance", "metres along the floor from the camera to the object's axis"}};
+  return d.dump(1) + "\n";
+}
+
+DatasetRunResult generate_dataset(const DatasetSpec& spec, const DatasetPlan& plan,
+                                  const DatasetRunOptions& o,
+                                  const std::function<void(std::size_t, std::size_t)>& progress) {
+  const fs::path& dir = o.out;
+  prepare_folder(dir, dataset_description(spec, plan));
+  const std::map<std::string, ManifestRecord> previous = previous_records(dir);
+
+  const SampleRange range = shard_range(plan.samples.size(), o.shard, o.num_shards);
+  const std::size_t n = range.end - range.begin;
+  DatasetRunResult result;
+  result.samples = n;
+  Journal journal(dir / dataset_layout::kJournal /
+                  dataset_layout::shard_file(o.shard, o.num_shards));
+
+  // Chunks of consecutive samples of one instance, so a worker reuses its stage.
+  constexpr std::size_t kChunk = 8;
+  std::vector<SampleRange> chunks;
+  for (std::size_t b = range.begin; b < range.end;) {
+    std::size_t e = b + 1;
+    while (e < range.end && e - b < kChunk && plan.samples[e].instance == plan.samples[b].instance)
+      ++e;
+    chunks.push_back({b, e});
+    b = e;
+  }
+
+  std::vector<std::string> lines(n);
+  std::atomic<std::size_t> next{0}, done{0}, kept{0};
+  std::atomic<bool> failed{false};
+  std::mutex progress_mutex;
+  const int workers =
+      std::min<int>(resolve_threads(o.threads), std::max<std::size_t>(1, chunks.size()));
+  parallel_for(static_cast<std::size_t>(workers), workers, [&](std::size_t) {
+    Worker w;
+    try {
+      for (std::size_t c; !failed && (c = next.fetch_add(1)) < chunks.size();) {
+        for (std::size_t i = chunks[c].begin; i < chunks[c].end; ++i) {
+          const DatasetSample& s = plan.samples[i];
+          auto it = previous.find(s.key);
+          if (it != previous.end() && it->second.index == s.index &&
+              check_record_files(dir, it->second)) {
+            lines[i - range.begin] = it->second.line;
+            ++kept;
+          } else {
+            lines[i - range.begin] = render_sample(spec, plan, s, dir, w);
+            journal.append(lines[i - range.begin]);
+          }
+          const std::size_t d = ++done;
+          if (progress) {
+            std::lock_guard<std::mutex> lock(progress_mutex);
+            progress(d, n);
+          }
+        }
+      }
+    } catch (...) {
+      failed = true;
+      throw;
+    }
+  });
+
+  std::string manifest;
+  for (const std::string& l : lines) manifest += l + "\n";
+  if (o.sharded) {
+    write_file_atomic(
+        dir / dataset_layout::kParts / dataset_layout::shard_file(o.shard, o.num_shards), manifest);
+  } else {
+    write_file_atomic(dir / dataset_layout::kManifest, manifest);
+    fs::remove_all(dir / dataset_layout::kParts);  // this manifest supersedes any parts
+  }
+  journal.remove();
+  result.kept = kept;
+  result.rendered = n - result.kept;
+  return result;
+}
+
+}  // namespace kinsim
