@@ -98,6 +98,8 @@ class Journal {
 struct Worker {
   std::unique_ptr<ModelStage> stage;
   Frame frame;
+  PointSet object;
+  std::string frame_bytes;
   NoiseModel none{*NoiseConfig::preset("none")};
   NoiseModel kinect{*NoiseConfig::preset("kinect")};
 };
@@ -130,7 +132,9 @@ std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, cons
   const Frame& f = w.frame;
 
   // The object's cloud: its labelled pixels that returned depth.
-  PointSet object;
+  PointSet& object = w.object;
+  object.points.clear();
+  object.colors.clear();
   std::size_t pixels = 0;
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (f.instance_id[i] != ModelStage::kObjectLabel) continue;
@@ -161,7 +165,8 @@ std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, cons
   record["object_in_camera"] = pose_json(camera.inverse() * object_pose);
   record["object_pixels"] = pixels;
   record["object_points"] = object.size();
-  record["files"] = {write_hashed(dir, files.frame_path, frame_pcd_bytes(f)),
+  frame_pcd_bytes(f, Eigen::Isometry3d::Identity(), w.frame_bytes);
+  record["files"] = {write_hashed(dir, files.frame_path, w.frame_bytes),
                      write_hashed(dir, files.object_path, points_pcd_bytes(object))};
   return record.dump();
 }

@@ -62,6 +62,12 @@ inline char* put(char* out, const void* value, std::size_t size) {
 }  // namespace
 
 std::string frame_pcd_bytes(const Frame& frame, const Eigen::Isometry3d& viewpoint) {
+  std::string bytes;
+  frame_pcd_bytes(frame, viewpoint, bytes);
+  return bytes;
+}
+
+void frame_pcd_bytes(const Frame& frame, const Eigen::Isometry3d& viewpoint, std::string& bytes) {
   const std::size_t width = static_cast<std::size_t>(std::max(frame.width(), 0));
   const std::size_t height = static_cast<std::size_t>(std::max(frame.height(), 0));
   const std::size_t n = width * height;
@@ -70,10 +76,12 @@ std::string frame_pcd_bytes(const Frame& frame, const Eigen::Isometry3d& viewpoi
                              std::to_string(height) + " sensor");
 
   // PointXYZRGBL registers its colour as uint32 "rgba".
-  std::string bytes = header(" x y z rgba label", " F F F U U", width, height, viewpoint);
-  const std::size_t data_start = bytes.size();
+  const std::string head = header(" x y z rgba label", " F F F U U", width, height, viewpoint);
+  const std::size_t data_start = head.size();
   constexpr std::size_t kRecord = 20;
+  // Every byte is overwritten below: a buffer of the right size is reused as it is.
   bytes.resize(data_start + n * kRecord);
+  std::memcpy(bytes.data(), head.data(), head.size());
   char* out = bytes.data() + data_start;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t rgba = pack_rgba(frame.rgb[i]);
@@ -82,7 +90,6 @@ std::string frame_pcd_bytes(const Frame& frame, const Eigen::Isometry3d& viewpoi
     out = put(out, &rgba, 4);
     out = put(out, &label, 4);
   }
-  return bytes;
 }
 
 void write_frame_pcd(const std::filesystem::path& file, const Frame& frame,

@@ -21,6 +21,8 @@ void write_frame_pcd(const std::filesystem::path& file, const Frame& frame,
 /// The same file's bytes, for writers that hash before they write.
 std::string frame_pcd_bytes(const Frame& frame,
                             const Eigen::Isometry3d& viewpoint = Eigen::Isometry3d::Identity());
+/// The same into `bytes`, reusing its storage (no allocation or page faults per frame).
+void frame_pcd_bytes(const Frame& frame, const Eigen::Isometry3d& viewpoint, std::string& bytes);
 
 /// Unorganized cloud (height 1), DATA binary, FIELDS x y z, then rgb if colours are present,
 /// then normal_x normal_y normal_z curvature if normals are present (PointXYZRGBNormal order).
