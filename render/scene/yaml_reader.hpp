@@ -14,7 +14,7 @@
 
 namespace kinsim {
 
-/// Reads typed values out of yaml-cpp nodes, failing with "<file>:<line>: <cause>".
+/// One file's reader: every failure names that file and the offending node's line.
 class YamlReader {
  public:
   explicit YamlReader(std::string file) : file_(std::move(file)) {}

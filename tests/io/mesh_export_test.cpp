@@ -3,9 +3,9 @@
 
 #include "render/io/mesh_export.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <gtest/gtest.h>
 
