@@ -37,6 +37,7 @@ kinsim_render_part(cast cast/*.cpp noise/*.cpp sequence/*.cpp)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(cast/caster.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 endif()
+kinsim_render_part(dataset dataset/*.cpp)
 
 set(objects)
 foreach(part ${KINSIM_RENDER_PARTS})
@@ -49,8 +50,10 @@ set_target_properties(kinsim_render PROPERTIES EXPORT_NAME render OUTPUT_NAME ki
 target_link_libraries(kinsim_render PUBLIC kinsim::common Eigen3::Eigen
   PRIVATE ${KINSIM_RENDER_DEPS})
 install(TARGETS kinsim_render EXPORT kinsimTargets)
-# import_detail.hpp and gltf_accessor.hpp are the mesh importers' private helpers.
+# import_detail.hpp and gltf_accessor.hpp are the mesh importers' private helpers, yaml_reader.hpp
+# the YAML loaders'.
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/render FILES_MATCHING PATTERN "*.hpp"
-  PATTERN "import_detail.hpp" EXCLUDE PATTERN "gltf_accessor.hpp" EXCLUDE)
+  PATTERN "import_detail.hpp" EXCLUDE PATTERN "gltf_accessor.hpp" EXCLUDE
+  PATTERN "yaml_reader.hpp" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/meshes/procedural/
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/meshes/procedural FILES_MATCHING PATTERN "*.hpp")
