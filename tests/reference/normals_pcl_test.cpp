@@ -52,7 +52,40 @@ std::vector<int> query_indices(std::size_t size, std::size_t count) {
   return indices;
 }
 
-/// Runs both estimators on the same queries and checks the agreement floors.
+/// Checks the agreement floors for our normals at the queries (entry k of `normals`
+/// and `curvature` belongs to queries[k]) against PCL's.
+void expect_agreement(const pcl::PointCloud<pcl::Normal>& expected,
+                      const std::vector<Eigen::Vector3f>& normals,
+                      const std::vector<float>& curvature, const std::string& what) {
+  std::size_t finite = 0, close = 0, nan_mismatch = 0, far = 0;
+  double worst = 0;
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const pcl::Normal& e = expected[k];
+    const bool pcl_nan = !std::isfinite(e.normal_x);
+    const bool our_nan = !normals[k].allFinite() || !std::isfinite(curvature[k]);
+    if (pcl_nan || our_nan) {
+      nan_mismatch += pcl_nan != our_nan;
+      continue;
+    }
+    ++finite;
+    const double d =
+        std::max({std::abs(e.normal_x - normals[k].x()), std::abs(e.normal_y - normals[k].y()),
+                  std::abs(e.normal_z - normals[k].z()), std::abs(e.curvature - curvature[k])});
+    worst = std::max(worst, d);
+    close += d <= 1e-4;
+    far += d > 1e-2;
+  }
+  std::printf("%s: %zu finite, %.4f%% within 1e-4, max diff %.3g, NaN mismatches %zu\n",
+              what.c_str(), finite, 100.0 * close / std::max<std::size_t>(1, finite), worst,
+              nan_mismatch);
+  EXPECT_GT(finite, expected.size() / 3) << what;
+  EXPECT_EQ(nan_mismatch, 0u) << what;
+  EXPECT_EQ(far, 0u) << what;
+  EXPECT_GE(double(close), 0.999 * double(finite)) << what;
+}
+
+/// Runs PCL and both of our exact paths (the search-based one and the organized footprint
+/// scan of the whole frame) on the same queries.
 void compare_with_pcl(const OrganizedCloud& cloud, const std::string& name) {
   const auto pcl_cloud = to_pcl(cloud);
   auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
@@ -68,34 +101,23 @@ void compare_with_pcl(const OrganizedCloud& cloud, const std::string& name) {
     ne.setIndices(std::make_shared<pcl::Indices>(queries.begin(), queries.end()));
     pcl::PointCloud<pcl::Normal> expected;
     ne.compute(expected);
-    const auto ours =
-        kinsim::core::estimate_normals(cloud.points, search, r, cloud.viewpoint, queries);
+    char label[64];
+    std::snprintf(label, sizeof label, "%s r=%.0fcm", name.c_str(), r * 100);
 
-    std::size_t finite = 0, close = 0, nan_mismatch = 0, far = 0;
-    double worst = 0;
-    for (std::size_t k = 0; k < queries.size(); ++k) {
-      const pcl::Normal& e = expected[k];
-      const bool pcl_nan = !std::isfinite(e.normal_x);
-      const bool our_nan = !ours.normals[k].allFinite() || !std::isfinite(ours.curvature[k]);
-      if (pcl_nan || our_nan) {
-        nan_mismatch += pcl_nan != our_nan;
-        continue;
-      }
-      ++finite;
-      const double d = std::max(
-          {std::abs(e.normal_x - ours.normals[k].x()), std::abs(e.normal_y - ours.normals[k].y()),
-           std::abs(e.normal_z - ours.normals[k].z()), std::abs(e.curvature - ours.curvature[k])});
-      worst = std::max(worst, d);
-      close += d <= 1e-4;
-      far += d > 1e-2;
+    const auto listed =
+        kinsim::core::estimate_normals(cloud.points, search, r, cloud.viewpoint, queries);
+    expect_agreement(expected, listed.normals, listed.curvature, std::string(label) + " (search)");
+
+    kinsim::core::NormalOptions options;
+    options.radius = r;
+    const auto frame = kinsim::core::estimate_normals(cloud, options);
+    std::vector<Eigen::Vector3f> normals;
+    std::vector<float> curvature;
+    for (const int q : queries) {
+      normals.push_back(frame.normals[q]);
+      curvature.push_back(frame.curvature[q]);
     }
-    std::printf("%s r=%.0fcm: %zu finite, %.4f%% within 1e-4, max diff %.3g, NaN mismatches %zu\n",
-                name.c_str(), r * 100, finite, 100.0 * close / std::max<std::size_t>(1, finite),
-                worst, nan_mismatch);
-    EXPECT_GT(finite, queries.size() / 3) << name << " r=" << r;
-    EXPECT_EQ(nan_mismatch, 0u) << name << " r=" << r;
-    EXPECT_EQ(far, 0u) << name << " r=" << r;
-    EXPECT_GE(double(close), 0.999 * double(finite)) << name << " r=" << r;
+    expect_agreement(expected, normals, curvature, std::string(label) + " (organized)");
   }
 }
 
