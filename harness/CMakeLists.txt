@@ -9,3 +9,18 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(kinsim PRIVATE CLI11::CLI11)
 endif()
 install(TARGETS kinsim)
+
+# kinsim bench core measures against PCL 1.13 in the same process. PCL's headers reach only
+# pcl_baseline.cpp (as system headers, so their warnings stay out of ours); its libraries link
+# into this executable alone.
+find_package(PCL 1.13 REQUIRED COMPONENTS common features search kdtree io)
+# (-isystem /usr/include would break the standard library's #include_next, so it is skipped.)
+set(KINSIM_PCL_FLAGS ${PCL_DEFINITIONS})
+foreach(dir ${PCL_INCLUDE_DIRS})
+  if(NOT dir STREQUAL "/usr/include")
+    list(APPEND KINSIM_PCL_FLAGS "-isystem${dir}")
+  endif()
+endforeach()
+set_source_files_properties(pcl_baseline.cpp PROPERTIES COMPILE_OPTIONS "${KINSIM_PCL_FLAGS}")
+target_link_libraries(kinsim PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_FEATURES_LIBRARIES}
+  ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_IO_LIBRARIES})

@@ -2,6 +2,7 @@
 /// kinsim bench: suites that time kinsim against the reference implementations in one run.
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,5 +20,25 @@ struct BenchOptions {
 
 /// {"kinect-vga": {"fps", "embree_fps", "ratio", ...}, "kinect-qvga": {...}}
 nlohmann::json bench_render(const BenchOptions& options);
+
+/// kinsim bench core: the perception core against PCL 1.13 on the same organized cloud.
+struct CoreBenchOptions {
+  SceneOptions scene;                 ///< the rendered input (noise on), unless `cloud` is given
+  std::string cloud;                  ///< a real organized frame (.pcd); QVGA bins it 2x2
+  std::string sensor;                 ///< empty: both resolutions
+  std::vector<float> radii;           ///< m; empty: each section's own radii
+  std::vector<std::string> sections;  ///< empty: all
+  int threads = 0;
+  int repeat = 5;      ///< timed kinsim runs per measurement (median reported)
+  int pcl_repeat = 1;  ///< timed PCL runs for the slow baselines (seconds each)
+  std::string json;
+  std::string plots;  ///< directory for the SVG plots of time vs radius; empty: none
+};
+
+/// The names `--sections` accepts, in run order.
+std::vector<std::string> core_bench_sections();
+
+/// {"kinect-vga": {"input": {...}, "normals_exact": [...], ...}, "kinect-qvga": {...}}
+nlohmann::json bench_core(const CoreBenchOptions& options);
 
 }  // namespace kinsim::cli

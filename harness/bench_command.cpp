@@ -11,19 +11,44 @@ namespace kinsim::cli {
 
 void add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
+  auto core = std::make_shared<CoreBenchOptions>();
   auto suite = std::make_shared<std::string>("render");
   CLI::App* cmd =
       app.add_subcommand("bench", "Benchmarks (medians; ratios measured in the same run)");
-  cmd->add_option("suite", *suite, "Suite: render")->check(CLI::IsMember({"render"}));
+  cmd->add_option("suite", *suite, "Suite: render (the virtual Kinect) or core (vs PCL 1.13)")
+      ->check(CLI::IsMember({"render", "core"}));
   cmd->add_option("--scene", o->scene.scene, "Scene YAML (default: the built-in default scene)");
   cmd->add_option("--sensor", o->sensor, "kinect-vga or kinect-qvga (default: both)");
   cmd->add_option("--threads", o->threads, "Threads (0 = all cores)");
-  cmd->add_option("--frames", o->frames, "Timed frames per configuration (>= 20)")
+  cmd->add_option("--frames", o->frames, "render: timed frames per configuration (>= 20)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--json", o->json, "Also write the results as JSON to this file");
-  cmd->callback([o, suite] {
+  cmd->add_option("--cloud", core->cloud,
+                  "core: a real organized frame (.pcd) instead of the rendered one; QVGA bins "
+                  "it 2x2");
+  cmd->add_option("--radii", core->radii,
+                  "core: radii in metres, comma-separated (default: 0.01,0.02,0.03,0.05 for "
+                  "normals, 0.03 for PFH, 0.02 for FPFH)")
+      ->delimiter(',');
+  cmd->add_option("--sections", core->sections,
+                  "core: comma-separated subset of normals-exact, normals-fast, pfh, fpfh")
+      ->delimiter(',');
+  cmd->add_option("--repeat", core->repeat, "core: timed kinsim runs per measurement (median)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--pcl-repeat", core->pcl_repeat,
+                  "core: timed runs of the slow PCL baselines (median)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--plots", core->plots, "core: directory for SVG plots of time vs radius");
+  cmd->callback([o, core, suite] {
     nlohmann::json result;
-    result["render"] = bench_render(*o);
+    if (*suite == "core") {
+      core->scene.scene = o->scene.scene;
+      core->sensor = o->sensor;
+      core->threads = o->threads;
+      result["core"] = bench_core(*core);
+    } else {
+      result["render"] = bench_render(*o);
+    }
     if (!o->json.empty()) write_file_atomic(o->json, result.dump(2) + "\n");
   });
 }

@@ -20,6 +20,9 @@ struct Plot {
   std::vector<PlotSeries> series;
   /// Vertical marker lines (x, label), e.g. predicted edges.
   std::vector<std::pair<double, std::string>> markers;
+  /// Logarithmic y axis (positive values only; ticks at 1, 2 and 5 times powers of ten), for
+  /// timings that differ by orders of magnitude.
+  bool log_y = false;
   /// The SVG document; axes span the data (and markers) with a small margin.
   std::string svg(int width = 820, int height = 440) const;
 };

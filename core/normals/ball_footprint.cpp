@@ -41,30 +41,39 @@ BallEllipse ball_ellipse(double qx, double qy, double qz, double r) {
   return e;
 }
 
-/// Column spans of `rows` rows from row0. Per row the ellipse meets the strip of b that the
-/// row's pixels can project to; the a-extent of that convex slice is reached at the b nearest
-/// to the ellipse's rightmost (leftmost) point, where the upper (lower) root is largest
-/// (smallest). Straight-line arithmetic, so the compiler vectorizes it over rows.
+/// Column spans of `rows` rows from row0, clipped to the frame. Per row the ellipse meets the strip
+/// of b that the row's pixels can project to; the a-extent of that convex slice is reached at the b
+/// nearest to the ellipse's rightmost (leftmost) point, where the upper (lower) root is largest
+/// (smallest). Straight-line double arithmetic, so the compiler vectorizes it over rows.
+/// Rows are computed in whole blocks of kRowBlock (the arrays are padded), so the vector loop
+/// covers them all and the scalar remainder never runs.
+constexpr int kRowBlock = 8;
+
 KINSIM_SIMD_CLONES
-void row_spans(const BallEllipse& e, const Intrinsics& k, double error, int width, int row0,
-               int rows, RowSpan* spans) {
+void row_spans(const BallEllipse& e, const Intrinsics& k, double error, int width, double row0,
+               int rows, int* __restrict first, int* __restrict last) {
   const double slack = error + kPixelSlack;
+  const double qx = e.qx, qy = e.qy, qz = e.qz, s = e.s, m = e.m, inv_m = 1.0 / e.m;
+  const double b_right = e.b_right, b_left = e.b_left;
+  const double fx = k.fx, inv_fy = 1.0 / k.fy, cx = k.cx, cy = k.cy;
+  /// Reciprocals round differently from divisions; the slack covers that by far.
   for (int j = 0; j < rows; ++j) {
-    const double row = double(row0 + j);
-    const double bs0 = (row - slack - k.cy) / k.fy, bs1 = (row + slack - k.cy) / k.fy;
+    const double row = row0 + double(j);
+    const double bs0 = (row - slack - cy) * inv_fy, bs1 = (row + slack - cy) * inv_fy;
     const double b0 = std::min(bs0, bs1), b1 = std::max(bs0, bs1);
-    const double br = std::min(std::max(e.b_right, b0), b1);
-    const double bl = std::min(std::max(e.b_left, b0), b1);
-    const double tr = e.qy * br + e.qz, tl = e.qy * bl + e.qz;
-    const double gr = tr * tr - e.m * (1.0 + br * br), gl = tl * tl - e.m * (1.0 + bl * bl);
-    const double a_hi = (e.qx * tr + std::sqrt(e.s * std::max(gr, 0.0))) / e.m;
-    const double a_lo = (e.qx * tl - std::sqrt(e.s * std::max(gl, 0.0))) / e.m;
-    const double ua = k.fx * a_lo + k.cx, ub = k.fx * a_hi + k.cx;
-    const double u0 = std::max(std::min(ua, ub) - slack, -1.0);
-    const double u1 = std::min(std::max(ua, ub) + slack, double(width));
+    const double br = std::min(std::max(b_right, b0), b1);
+    const double bl = std::min(std::max(b_left, b0), b1);
+    const double tr = qy * br + qz, tl = qy * bl + qz;
+    const double gr = tr * tr - m * (1.0 + br * br), gl = tl * tl - m * (1.0 + bl * bl);
+    const double a_hi = (qx * tr + std::sqrt(s * std::max(gr, 0.0))) * inv_m;
+    const double a_lo = (qx * tl - std::sqrt(s * std::max(gl, 0.0))) * inv_m;
+    const double ua = fx * a_lo + cx, ub = fx * a_hi + cx;
     const bool empty = gr < 0.0 || gl < 0.0;
-    spans[j].first = empty ? 0 : std::max(0, int(std::ceil(u0)));
-    spans[j].last = empty ? -1 : std::min(width - 1, int(std::floor(u1)));
+    /// Clamped to the frame before the conversion, so no value overflows an int.
+    const double u0 = std::max(std::min(ua, ub) - slack, 0.0);
+    const double u1 = std::min(std::max(ua, ub) + slack, double(width - 1));
+    first[j] = empty ? 0 : int(std::ceil(u0));
+    last[j] = empty ? -1 : int(std::floor(u1));
   }
 }
 
@@ -74,12 +83,19 @@ BallFootprint::BallFootprint(const Intrinsics& intrinsics, double grid_error_px,
                              int height)
     : k_(intrinsics), error_(grid_error_px), width_(width), height_(height) {}
 
-int BallFootprint::rows(const Eigen::Vector3f& q, float radius, std::vector<RowSpan>& spans) const {
-  const double r = double(radius) * (1.0 + kRadiusSlack);
-  const bool bounded = std::isfinite(error_) && double(q.z()) > r && k_.fx != 0 && k_.fy != 0;
+void BallFootprint::rows(const Eigen::Vector3f& q, float radius, BallRows& out) const {
+  rows(q.cast<double>(), double(radius), out);
+}
+
+void BallFootprint::rows(const Eigen::Vector3d& q, double radius, BallRows& out) const {
+  const double r = radius * (1.0 + kRadiusSlack);
+  const bool bounded = std::isfinite(error_) && q.z() > r && k_.fx != 0 && k_.fy != 0;
   if (!bounded) {
-    spans.assign(std::size_t(height_), RowSpan{0, width_ - 1});
-    return 0;
+    out.row0 = 0;
+    out.count = height_;
+    out.first.assign(std::size_t(height_), 0);
+    out.last.assign(std::size_t(height_), width_ - 1);
+    return;
   }
   const BallEllipse e = ball_ellipse(q.x(), q.y(), q.z(), r);
   const double slack = error_ + kPixelSlack;
@@ -88,9 +104,13 @@ int BallFootprint::rows(const Eigen::Vector3f& q, float radius, std::vector<RowS
   const double v1 = std::min(std::max(va, vb) + slack, double(height_));
   const int row0 = std::max(0, int(std::ceil(v0)));
   const int row1 = std::min(height_ - 1, int(std::floor(v1)));
-  spans.resize(std::size_t(std::max(0, row1 - row0 + 1)));
-  if (!spans.empty()) row_spans(e, k_, error_, width_, row0, int(spans.size()), spans.data());
-  return row0;
+  const int rows = std::max(0, row1 - row0 + 1);
+  const std::size_t padded = std::size_t(rows + kRowBlock - 1) / kRowBlock * kRowBlock;
+  out.first.resize(padded);
+  out.last.resize(padded);
+  out.row0 = row0;
+  out.count = rows;
+  row_spans(e, k_, error_, width_, double(row0), int(padded), out.first.data(), out.last.data());
 }
 
 }  // namespace kinsim::core

@@ -14,10 +14,12 @@
 
 namespace kinsim::core {
 
-/// Columns [first, last] of one image row; empty when last < first.
-struct RowSpan {
-  int first = 0;
-  int last = -1;
+/// Rows row0 .. row0 + count − 1 of a footprint, row k spanning columns [first[k], last[k]]
+/// (empty when last[k] < first[k]); the arrays may be longer than count.
+struct BallRows {
+  int row0 = 0;
+  int count = 0;
+  std::vector<int> first, last;
 };
 
 class BallFootprint {
@@ -26,10 +28,11 @@ class BallFootprint {
   /// (max_reprojection_error); infinite error means no bound, and every footprint is the frame.
   BallFootprint(const Intrinsics& intrinsics, double grid_error_px, int width, int height);
 
-  /// Fills spans[k] with the columns of row row0 + k that may hold a point within `radius` of
-  /// `q` (finite), clipped to the frame, and returns row0. Rows outside the returned range hold
-  /// no such point.
-  int rows(const Eigen::Vector3f& q, float radius, std::vector<RowSpan>& spans) const;
+  /// The rows and columns, clipped to the frame, that may hold a point within `radius` of `q`
+  /// (finite); no other pixel does.
+  void rows(const Eigen::Vector3f& q, float radius, BallRows& out) const;
+  /// The same for a ball given in double precision (e.g. one enclosing two queries' balls).
+  void rows(const Eigen::Vector3d& centre, double radius, BallRows& out) const;
 
  private:
   Intrinsics k_;

@@ -4,7 +4,7 @@
 /// in SIMD lanes: the hot loop of the exact normals.
 
 #include <cstddef>
-#include <vector>
+#include <memory>
 
 #include <Eigen/Core>
 
@@ -13,29 +13,50 @@
 
 namespace kinsim::core {
 
-/// An organized cloud's coordinates as three arrays (structure of arrays), each row padded to
-/// a multiple of kLanes with NaN so a lane-wide load that starts inside a row never reads a
-/// point of the next row.
-struct CoordinateGrid {
+/// An organized cloud's coordinates as three arrays (structure of arrays), rows padded with
+/// NaN to whole blocks of kLanes columns and aligned to them, so the scan reads each block with
+/// one aligned load per coordinate.
+class CoordinateGrid {
+ public:
   static constexpr int kLanes = 16;
-  int width = 0, height = 0;
-  std::size_t stride = 0;  ///< floats per padded row
-  std::vector<float> x, y, z;
-
   explicit CoordinateGrid(const OrganizedCloud& cloud);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  std::size_t stride() const { return stride_; }  ///< floats per padded row
+  const float* x() const { return x_; }
+  const float* y() const { return y_; }
+  const float* z() const { return z_; }
+
+ private:
+  int width_, height_;
+  std::size_t stride_;
+  std::unique_ptr<float[]> storage_;
+  const float *x_, *y_, *z_;
 };
 
 /// Neighbours p of a query q with float |p − q|² < r² (as PCL's kd-tree tests it): their
 /// count and the sums of the centred coordinates d = p − q in PCL's accumulator order
-/// (xx xy xz yy yz zz x y z). Lane partial sums are added in a fixed order, so the result does
-/// not depend on the thread or the SIMD width the CPU offers.
+/// (xx xy xz yy yz zz x y z).
+///
+/// Pixel column u always feeds SIMD lane u mod kLanes, each lane adds its neighbours in row
+/// order, and the lanes are added in a fixed order at the end: the sums depend only on the
+/// neighbour set, not on the footprint scanned, the queries scanned together, the thread, or
+/// the SIMD width the CPU offers.
 struct BallMoments {
   int count = 0;
   float sums[9] = {};
 };
 
-/// Moments of q's neighbourhood; `spans` (from BallFootprint::rows) start at row0.
+/// Moments of q's neighbourhood, scanning `rows` (a footprint of q's ball, or of any ball
+/// that holds it).
 BallMoments ball_moments(const CoordinateGrid& grid, const Eigen::Vector3f& q, float radius,
-                         int row0, const std::vector<RowSpan>& spans);
+                         const BallRows& rows);
+
+/// Moments of two queries in one scan of `rows`, which must hold both balls: the loads and the
+/// loop are shared, and each result equals ball_moments of its query alone.
+void ball_moments_pair(const CoordinateGrid& grid, const Eigen::Vector3f& q0,
+                       const Eigen::Vector3f& q1, float radius, const BallRows& rows,
+                       BallMoments& m0, BallMoments& m1);
 
 }  // namespace kinsim::core

@@ -40,9 +40,13 @@ void plane_from_covariance(const Eigen::Matrix3f& covariance, const Eigen::Vecto
   normal = n;
 }
 
+/// Neighbouring pixels closer than this fraction of r share one scan: the footprint of the
+/// ball around their midpoint that holds both balls is barely larger than either.
+constexpr float kPairSpacing = 0.25f;
+
 /// Exact normals of an organized frame. Rows of query points are spread over the threads;
-/// within a row the footprints of neighbouring points overlap almost entirely, so the rows they
-/// scan stay in cache.
+/// within a row, two neighbouring points on one surface are scanned together (the loads, the
+/// footprint and the loop shared), which leaves each point's sums unchanged (ball_moments.hpp).
 NormalCloud organized_exact_normals(const OrganizedCloud& cloud, float radius, int threads) {
   NormalCloud out;
   out.normals.assign(cloud.size(), Eigen::Vector3f::Constant(kNaN));
@@ -50,17 +54,41 @@ NormalCloud organized_exact_normals(const OrganizedCloud& cloud, float radius, i
   const CoordinateGrid grid(cloud);
   const BallFootprint footprint(cloud.intrinsics, max_reprojection_error(cloud, cloud.intrinsics),
                                 cloud.width, cloud.height);
+  auto finish = [&](std::size_t i, const BallMoments& m) {
+    if (m.count < 3) return;
+    Eigen::Matrix3f covariance;
+    covariance_from_sums(m.sums, std::size_t(m.count), covariance);
+    plane_from_covariance(covariance, cloud.points[i], cloud.viewpoint, out.normals[i],
+                          out.curvature[i]);
+  };
+  const float pair_spacing = kPairSpacing * radius;
   parallel_for_chunks(std::size_t(cloud.height), threads, 4, [&](std::size_t v0, std::size_t v1) {
-    std::vector<RowSpan> spans;
-    for (std::size_t i = v0 * cloud.width; i < v1 * cloud.width; ++i) {
-      const Eigen::Vector3f& p = cloud.points[i];
-      if (!p.allFinite()) continue;
-      const int row0 = footprint.rows(p, radius, spans);
-      const BallMoments m = ball_moments(grid, p, radius, row0, spans);
-      if (m.count < 3) continue;
-      Eigen::Matrix3f covariance;
-      covariance_from_sums(m.sums, std::size_t(m.count), covariance);
-      plane_from_covariance(covariance, p, cloud.viewpoint, out.normals[i], out.curvature[i]);
+    BallRows rows;
+    BallMoments m0, m1;
+    for (std::size_t v = v0; v < v1; ++v) {
+      const std::size_t end = (v + 1) * cloud.width;
+      for (std::size_t i = v * cloud.width; i < end;) {
+        const Eigen::Vector3f& p = cloud.points[i];
+        if (!p.allFinite()) {
+          ++i;
+          continue;
+        }
+        if (i + 1 < end && cloud.points[i + 1].allFinite() &&
+            (cloud.points[i + 1] - p).norm() < pair_spacing) {
+          const Eigen::Vector3d a = p.cast<double>(), b = cloud.points[i + 1].cast<double>();
+          const Eigen::Vector3d mid = 0.5 * (a + b);
+          /// 1 µm over the exact enclosing radius absorbs the rounding of the midpoint.
+          footprint.rows(mid, double(radius) + (a - mid).norm() + 1e-6, rows);
+          ball_moments_pair(grid, p, cloud.points[i + 1], radius, rows, m0, m1);
+          finish(i, m0);
+          finish(i + 1, m1);
+          i += 2;
+        } else {
+          footprint.rows(p, radius, rows);
+          finish(i, ball_moments(grid, p, radius, rows));
+          ++i;
+        }
+      }
     }
   });
   return out;

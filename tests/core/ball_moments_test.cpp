@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/io/pcd_cloud.hpp"
 #include "core/normals/ball_footprint.hpp"
@@ -40,7 +41,7 @@ void expect_same_neighbourhoods(const OrganizedCloud& cloud, std::size_t step) {
   const BallFootprint footprint(cloud.intrinsics, search.grid_error_px(), cloud.width,
                                 cloud.height);
   const CoordinateGrid grid(cloud);
-  std::vector<RowSpan> spans;
+  BallRows rows;
   std::vector<int> indices;
   std::vector<float> d2;
   std::size_t checked = 0, neighbours = 0;
@@ -48,8 +49,8 @@ void expect_same_neighbourhoods(const OrganizedCloud& cloud, std::size_t step) {
     for (std::size_t i = 0; i < cloud.size(); i += step) {
       const Eigen::Vector3f& q = cloud.points[i];
       if (!q.allFinite()) continue;
-      const int row0 = footprint.rows(q, r, spans);
-      const BallMoments m = ball_moments(grid, q, r, row0, spans);
+      footprint.rows(q, r, rows);
+      const BallMoments m = ball_moments(grid, q, r, rows);
       search.radius_search(i, r, indices, d2);
       ASSERT_EQ(m.count, int(indices.size())) << "point " << i << " r=" << r;
       double sums[9] = {};
@@ -106,16 +107,47 @@ TEST(BallFootprint, IsTighterThanTheBoundingSquare) {
   cloud.width = 640, cloud.height = 480;
   cloud.intrinsics = {525.0, 525.0, 319.5, 239.5};
   const BallFootprint footprint(cloud.intrinsics, 0.0, cloud.width, cloud.height);
-  std::vector<RowSpan> spans;
-  const int row0 = footprint.rows(Eigen::Vector3f(0.0f, 0.0f, 1.0f), 0.03f, spans);
-  EXPECT_EQ(row0, 224);
-  ASSERT_EQ(spans.size(), 32u);
+  BallRows rows;
+  footprint.rows(Eigen::Vector3f(0.0f, 0.0f, 1.0f), 0.03f, rows);
+  EXPECT_EQ(rows.row0, 224);
+  ASSERT_EQ(rows.count, 32);
   std::size_t pixels = 0;
-  for (const RowSpan& s : spans) pixels += std::size_t(std::max(0, s.last - s.first + 1));
+  for (int k = 0; k < rows.count; ++k)
+    pixels += std::size_t(std::max(0, rows.last[k] - rows.first[k] + 1));
   EXPECT_NEAR(double(pixels), 780.0, 40.0);
-  const RowSpan& centre = spans[239 - row0];
-  EXPECT_EQ(centre.first, 304);
-  EXPECT_EQ(centre.last, 335);
+  EXPECT_EQ(rows.first[239 - rows.row0], 304);
+  EXPECT_EQ(rows.last[239 - rows.row0], 335);
+}
+
+TEST(BallMoments, APairScanGivesEachQueryItsOwnSums) {
+  /// Two queries scanned over a footprint that holds both balls (the whole frame here) get
+  /// bit for bit what each gets from its own footprint.
+  const OrganizedCloud cloud = near_and_far_frame();
+  const CoordinateGrid grid(cloud);
+  const BallFootprint footprint(cloud.intrinsics, 0.0, cloud.width, cloud.height);
+  const BallFootprint unbounded(cloud.intrinsics, std::numeric_limits<double>::infinity(),
+                                cloud.width, cloud.height);
+  BallRows own, all;
+  std::size_t compared = 0;
+  for (std::size_t i = 0; i + 5 < cloud.size(); i += 37) {
+    const Eigen::Vector3f &a = cloud.points[i], &b = cloud.points[i + 5];
+    if (!a.allFinite() || !b.allFinite()) continue;
+    unbounded.rows(a, 0.05f, all);
+    BallMoments pa, pb;
+    ball_moments_pair(grid, a, b, 0.05f, all, pa, pb);
+    footprint.rows(a, 0.05f, own);
+    const BallMoments sa = ball_moments(grid, a, 0.05f, own);
+    footprint.rows(b, 0.05f, own);
+    const BallMoments sb = ball_moments(grid, b, 0.05f, own);
+    ASSERT_EQ(pa.count, sa.count);
+    ASSERT_EQ(pb.count, sb.count);
+    for (int k = 0; k < 9; ++k) {
+      ASSERT_EQ(pa.sums[k], sa.sums[k]) << i;
+      ASSERT_EQ(pb.sums[k], sb.sums[k]) << i;
+    }
+    compared += sa.count > 10;
+  }
+  EXPECT_GT(compared, 100u);
 }
 
 }  // namespace
