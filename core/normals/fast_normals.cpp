@@ -74,12 +74,20 @@ std::vector<float> edge_distance_map(const OrganizedCloud& cloud, float factor) 
 /// Integral image of Moments, (h+1) x (w+1), I(r, c) = sum over rows < r, columns < c.
 /// Rows are summed by one task each, then columns by one task each: the additions happen in
 /// the same order for any thread count.
-std::unique_ptr<Moments[]> integral_moments(const OrganizedCloud& cloud,
-                                            const Eigen::Vector3d& centre, int threads) {
+const Moments* integral_moments(const OrganizedCloud& cloud, const Eigen::Vector3d& centre,
+                                int threads) {
   const std::size_t w = cloud.width, h = cloud.height, stride = w + 1;
-  std::unique_ptr<Moments[]> table(new Moments[(h + 1) * stride]);
+  /// The calling thread keeps its table between frames: a fresh 25 MB allocation costs more in
+  /// page faults than filling it does.
+  thread_local std::unique_ptr<Moments[]> storage;
+  thread_local std::size_t capacity = 0;
+  if (capacity < (h + 1) * stride) {
+    storage.reset(new Moments[(h + 1) * stride]);
+    capacity = (h + 1) * stride;
+  }
+  Moments* table = storage.get();
   const Moments zero{};
-  std::fill(table.get(), table.get() + stride, zero);
+  std::fill(table, table + stride, zero);
   parallel_for(h, threads, [&](std::size_t r) {
     Moments run{};
     Moments* row = &table[(r + 1) * stride];
@@ -127,9 +135,9 @@ NormalCloud estimate_fast_normals(const OrganizedCloud& cloud, const NormalOptio
   centre /= count;
 
   const std::vector<float> distance = edge_distance_map(cloud, options.max_depth_change_factor);
-  const std::unique_ptr<Moments[]> table = integral_moments(cloud, centre, options.threads);
+  const Moments* table = integral_moments(cloud, centre, options.threads);
   const std::size_t stride = std::size_t(w) + 1;
-  const Eigen::Vector3d viewpoint = cloud.viewpoint.cast<double>();
+  const Eigen::Vector3f viewpoint = cloud.viewpoint;
 
   parallel_for(std::size_t(h - 2 * border), options.threads, [&](std::size_t k) {
     const int ri = border + int(k);
@@ -157,14 +165,17 @@ NormalCloud estimate_fast_normals(const OrganizedCloud& cloud, const NormalOptio
       cov(1, 1) = m[6] - m[1] * m[1];
       cov(1, 2) = cov(2, 1) = m[7] - m[1] * m[2];
       cov(2, 2) = m[8] - m[2] * m[2];
-      double eigenvalue;
-      Eigen::Vector3d normal;
-      smallest_eigenpair(cov, eigenvalue, normal);
+      /// The statistics need double (integral sums of squares); the solve does not, and float
+      /// trigonometry costs half as much.
+      const Eigen::Matrix3f covf = cov.cast<float>();
+      float eigenvalue;
+      Eigen::Vector3f normal;
+      smallest_eigenpair(covf, eigenvalue, normal);
       if (!normal.allFinite()) continue;
-      const double trace = cov.trace();
-      if ((viewpoint - p.cast<double>()).dot(normal) < 0) normal = -normal;
-      out.normals[index] = normal.cast<float>();
-      out.curvature[index] = float(trace != 0 ? std::abs(eigenvalue / trace) : 0.0);
+      const float trace = covf.trace();
+      if ((viewpoint - p).dot(normal) < 0) normal = -normal;
+      out.normals[index] = normal;
+      out.curvature[index] = trace != 0 ? std::abs(eigenvalue / trace) : 0.0f;
     }
   });
   return out;
