@@ -20,4 +20,8 @@ struct BenchOptions {
 /// {"kinect-vga": {"fps", "embree_fps", "ratio", ...}, "kinect-qvga": {...}}
 nlohmann::json bench_render(const BenchOptions& options);
 
+/// {"kinect-vga": {"ms_per_frame", "normals_ms_per_frame", ...}, "kinect-qvga": {...}}: median
+/// motion detection time per frame pair of the default sequence; normals are not in the time.
+nlohmann::json bench_motion(const BenchOptions& options);
+
 }  // namespace kinsim::cli

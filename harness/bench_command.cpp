@@ -14,7 +14,8 @@ void add_bench_command(CLI::App& app) {
   auto suite = std::make_shared<std::string>("render");
   CLI::App* cmd =
       app.add_subcommand("bench", "Benchmarks (medians; ratios measured in the same run)");
-  cmd->add_option("suite", *suite, "Suite: render")->check(CLI::IsMember({"render"}));
+  cmd->add_option("suite", *suite, "Suite: render or motion")
+      ->check(CLI::IsMember({"render", "motion"}));
   cmd->add_option("--scene", o->scene.scene, "Scene YAML (default: the built-in default scene)");
   cmd->add_option("--sensor", o->sensor, "kinect-vga or kinect-qvga (default: both)");
   cmd->add_option("--threads", o->threads, "Threads (0 = all cores)");
@@ -23,7 +24,8 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--json", o->json, "Also write the results as JSON to this file");
   cmd->callback([o, suite] {
     nlohmann::json result;
-    result["render"] = bench_render(*o);
+    if (*suite == "render") result["render"] = bench_render(*o);
+    if (*suite == "motion") result["motion"] = bench_motion(*o);
     if (!o->json.empty()) write_file_atomic(o->json, result.dump(2) + "\n");
   });
 }

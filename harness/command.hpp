@@ -25,5 +25,7 @@ void add_demo_command(CLI::App& app);
 void add_validate_noise_command(CLI::App& app);
 void add_normals_command(CLI::App& app);
 void add_describe_command(CLI::App& app);
+void add_motion_command(CLI::App& app);
+void add_validate_motion_command(CLI::App& app);
 
 }  // namespace kinsim::cli

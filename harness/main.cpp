@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
   add_validate_noise_command(app);
   add_normals_command(app);
   add_describe_command(app);
+  add_motion_command(app);
+  add_validate_motion_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,334 @@
+#include "core/motion/motion_detection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "common/parallel.hpp"
+#include "common/simd.hpp"
+#include "core/motion/connected_regions.hpp"
+
+namespace kinsim::core {
+
+namespace {
+
+/// Rows per task: a VGA frame splits into a few dozen tasks, enough to balance two cores.
+constexpr std::size_t kRowGrain = 16;
+constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
+
+/// The per-pixel test, branch-free so that it vectorizes: for one row, the flags each pixel
+/// gets from its own depths and normals. `p` and `c` are the rows' x y z triples; `np`, `nc`
+/// their normals and `kp`, `kc` their curvatures (normals null: no turn test).
+struct RowTest {
+  DepthChangeThreshold::Polynomial limit;
+  float cos_angle = 0, max_curvature = 0;
+  bool appear_vanish = true;
+};
+
+// Bitwise & and | on purpose: short-circuit operators would be branches, and no vectors.
+KINSIM_SIMD_CLONES
+void candidate_row(const float* p, const float* c, int width, const RowTest& t, std::uint8_t* out) {
+  const int av = t.appear_vanish;
+  for (int u = 0; u < width; ++u) {
+    const float zp = p[3 * u + 2], zc = c[3 * u + 2];
+    const int pv = zp == zp, cv = zc == zc;
+    const float zm = zp > zc ? zp : zc;
+    const float limit = t.limit(zm);
+    const float dz = zc - zp;  // NaN unless both have returns: every comparison false
+    const int nearer = dz<-limit, farther = dz> limit;
+    const int appear = av & (pv ^ 1) & cv, vanish = av & pv & (cv ^ 1);
+    out[u] = std::uint8_t((nearer | appear) | ((farther | vanish) << 1));
+  }
+}
+
+KINSIM_SIMD_CLONES
+void candidate_row_turn(const float* p, const float* c, const float* np, const float* nc,
+                        const float* kp, const float* kc, int width, const RowTest& t,
+                        std::uint8_t* out) {
+  const int av = t.appear_vanish;
+  for (int u = 0; u < width; ++u) {
+    const float zp = p[3 * u + 2], zc = c[3 * u + 2];
+    const int pv = zp == zp, cv = zc == zc;
+    const float zm = zp > zc ? zp : zc;
+    const float limit = t.limit(zm);
+    const float dz = zc - zp;
+    const int nearer = dz<-limit, farther = dz> limit;
+    const float dot =
+        np[3 * u] * nc[3 * u] + np[3 * u + 1] * nc[3 * u + 1] + np[3 * u + 2] * nc[3 * u + 2];
+    // Trusted normals that turned, where the depth stayed: the same place, a turned surface.
+    // NaN normals or curvatures never compare true.
+    const int turned = (dz <= limit) & (dz >= -limit) & (dot < t.cos_angle) &
+                       (kp[u] <= t.max_curvature) & (kc[u] <= t.max_curvature);
+    const int appear = av & (pv ^ 1) & cv, vanish = av & pv & (cv ^ 1);
+    out[u] = std::uint8_t((nearer | appear | turned) | ((farther | vanish | turned) << 1));
+  }
+}
+
+/// The explanations that clear a candidate, pixel by pixel: few pixels are candidates.
+struct Explanation {
+  DepthChangeThreshold::Polynomial limit;
+  float cos_angle = 0, max_curvature = 0;
+  int search_px = 1;
+  float shadow_fb = 0;  // px m: stream focal length * baseline; 0: no shadow test
+  int shadow_margin_px = 0;
+  int width = 0, height = 0;
+  const Eigen::Vector3f *prev = nullptr, *cur = nullptr;      // points
+  const Eigen::Vector3f *prev_n = nullptr, *cur_n = nullptr;  // normals, or null
+  const float *prev_c = nullptr, *cur_c = nullptr;            // curvatures, with normals
+
+  /// Both normals are known and trusted, and turn by more than the angle.
+  bool turned(std::size_t a, std::size_t b) const {
+    if (!prev_n) return false;
+    if (!(prev_c[a] <= max_curvature && cur_c[b] <= max_curvature)) return false;
+    return prev_n[a].dot(cur_n[b]) < cos_angle;
+  }
+
+  /// Depths za (previous frame) and zb (current) are the same surface's: within the threshold.
+  /// False when either is NaN.
+  bool same_depth(float za, float zb) const {
+    return std::abs(zb - za) <= limit(za > zb ? za : zb);
+  }
+
+  /// Lateral noise moves a static picture by about a pixel (sigma 0.5 px, Nguyen et al. 2012;
+  /// Handa et al. 2014): a change is explained when the current surface was seen within
+  /// search_px pixels in the previous frame, or the previous surface is still seen that near
+  /// (same depth within the threshold, normals not turned).
+  bool nearby(int u, int v) const {
+    if (search_px == 1 && u > 0 && v > 0 && u + 1 < width && v + 1 < height)
+      return nearby_interior(std::size_t(v) * width + u);
+    const std::size_t i = std::size_t(v) * width + u;
+    const float zp = prev[i].z(), zc = cur[i].z();
+    const int v0 = std::max(0, v - search_px), v1 = std::min(height - 1, v + search_px);
+    const int u0 = std::max(0, u - search_px), u1 = std::min(width - 1, u + search_px);
+    for (int y = v0; y <= v1; ++y)
+      for (int x = u0; x <= u1; ++x) {
+        const std::size_t k = std::size_t(y) * width + x;
+        if (k == i) continue;
+        if (same_depth(prev[k].z(), zc) && !turned(k, i)) return true;
+        if (same_depth(zp, cur[k].z()) && !turned(i, k)) return true;
+      }
+    return false;
+  }
+
+  /// nearby() for the 8-neighbourhood of a pixel off the border, without branches: all 16
+  /// comparisons, combined with bitwise operators (a candidate's outcome is unpredictable).
+  bool nearby_interior(std::size_t i) const {
+    const std::ptrdiff_t w = width;
+    const std::ptrdiff_t offsets[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+    const float zp = prev[i].z(), zc = cur[i].z();
+    int found = 0;
+    if (!prev_n) {
+      for (const std::ptrdiff_t o : offsets) {
+        const std::size_t k = std::size_t(std::ptrdiff_t(i) + o);
+        found |= int(same_depth(prev[k].z(), zc)) | int(same_depth(zp, cur[k].z()));
+      }
+      return found != 0;
+    }
+    const Eigen::Vector3f np = prev_n[i], nc = cur_n[i];
+    const int tp = prev_c[i] <= max_curvature, tc = cur_c[i] <= max_curvature;
+    for (const std::ptrdiff_t o : offsets) {
+      const std::size_t k = std::size_t(std::ptrdiff_t(i) + o);
+      // The current surface seen at neighbour k before, or the previous one seen at k now.
+      const int turned_from =
+          tc & int(prev_c[k] <= max_curvature) & int(prev_n[k].dot(nc) < cos_angle);
+      const int turned_to = tp & int(cur_c[k] <= max_curvature) & int(np.dot(cur_n[k]) < cos_angle);
+      found |= (int(same_depth(prev[k].z(), zc)) & (turned_from ^ 1)) |
+               (int(same_depth(zp, cur[k].z())) & (turned_to ^ 1));
+    }
+    return found != 0;
+  }
+
+  /// Pixel u of row v, at depth z in one frame, has no return in the other, `points`, because
+  /// a nearer surface there stands between it and the projector (at +x): it lies in that
+  /// surface's projector shadow, f b (1/z' - 1/z) pixels wide, widened by the correlation
+  /// window's dropouts beside the edge.
+  bool shadowed(const Eigen::Vector3f* points, int u, int v, float z) const {
+    if (!(shadow_fb > 0)) return false;
+    const Eigen::Vector3f* row = points + std::size_t(v) * width;
+    // No surface nearer than the Kinect's nearest return (0.5 m, OpenNI) casts a wider shadow.
+    constexpr float kNearest = 0.5f;
+    const int reach =
+        std::min(width - 1, u + int(shadow_fb * (1 / kNearest - 1 / z)) + shadow_margin_px);
+    // x - u <= fb (1/zo - 1/z) + margin  <=>  zo ((x - u - margin) / fb + 1/z) <= 1, for
+    // 0 < zo < z: one multiplication a pixel.
+    const float inv_fb = 1 / shadow_fb;
+    for (int x = u + 1; x <= reach; ++x) {
+      const float zo = row[x].z();
+      const float k = float(x - u - shadow_margin_px) * inv_fb + 1 / z;
+      if (zo < z && zo * k <= 1.0f) return true;  // NaN compares false
+    }
+    return false;
+  }
+
+  /// Clears the candidates of row v that an explanation accounts for.
+  void apply(int v, std::uint8_t* flags) const {
+    const std::size_t row = std::size_t(v) * width;
+    for (int u = 0; u < width; ++u) {
+      if (!flags[u]) continue;
+      const float zp = prev[row + u].z(), zc = cur[row + u].z();
+      const bool pv = !std::isnan(zp), cv = !std::isnan(zc);
+      // A return regained from, or lost to, a nearer surface's projector shadow.
+      if (pv != cv && (cv ? shadowed(prev, u, v, zc) : shadowed(cur, u, v, zp)))
+        flags[u] = 0;
+      else if (search_px > 0 && nearby(u, v))
+        flags[u] = 0;
+    }
+  }
+};
+
+/// KTH Algorithm 1's neighbour test on one row of the padded change image (stride width + 2,
+/// `row` points at the row's first interior pixel): keep a changed pixel with at least
+/// min_neighbours changed 8-neighbours.
+KINSIM_SIMD_CLONES
+void neighbour_row(const std::uint8_t* row, std::size_t stride, int width, int min_neighbours,
+                   std::uint8_t* out, int counts[2]) {
+  const std::uint8_t* up = row - stride;
+  const std::uint8_t* down = row + stride;
+  int changed = 0, kept = 0;
+  for (int u = 0; u < width; ++u) {
+    const int count = (up[u - 1] != 0) + (up[u] != 0) + (up[u + 1] != 0) + (row[u - 1] != 0) +
+                      (row[u + 1] != 0) + (down[u - 1] != 0) + (down[u] != 0) + (down[u + 1] != 0);
+    const std::uint8_t f = count >= min_neighbours ? row[u] : std::uint8_t(0);
+    out[u] = f;
+    changed += row[u] != 0;
+    kept += f != 0;
+  }
+  counts[0] = changed, counts[1] = kept;
+}
+
+void check_frame(const OrganizedCloud& c, const NormalCloud& normals, const char* which) {
+  if (!c.organized()) throw std::invalid_argument(std::string(which) + " cloud is not organized");
+  if (!normals.normals.empty() && normals.normals.size() != c.size())
+    throw std::invalid_argument(std::string(which) + " normals do not match its points");
+  if (!normals.curvature.empty() && normals.curvature.size() != c.size())
+    throw std::invalid_argument(std::string(which) + " curvatures do not match its points");
+}
+
+}  // namespace
+
+MotionResult MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_normals,
+                                    const OrganizedCloud& cur, const NormalCloud& cur_normals) {
+  MotionResult r;
+  detect(prev, prev_normals, cur, cur_normals, r);
+  return r;
+}
+
+void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_normals,
+                            const OrganizedCloud& cur, const NormalCloud& cur_normals,
+                            MotionResult& r) {
+  check_frame(prev, prev_normals, "previous");
+  check_frame(cur, cur_normals, "current");
+  if (prev.width != cur.width || prev.height != cur.height)
+    throw std::invalid_argument("the clouds differ in size");
+  const int W = cur.width, H = cur.height;
+  const std::size_t n = cur.size(), stride = std::size_t(W) + 2;
+
+  const bool normals = !prev_normals.normals.empty() && !cur_normals.normals.empty();
+  const bool curvatures = normals && options_.max_curvature > 0 &&
+                          !prev_normals.curvature.empty() && !cur_normals.curvature.empty();
+  RowTest test;
+  test.limit = options_.depth.polynomial();
+  test.cos_angle = float(std::cos(double(options_.normal_angle_deg) * kRadiansPerDegree));
+  // Without curvatures every normal is trusted: a curvature of 0 against a bound of 1.
+  test.max_curvature = curvatures ? options_.max_curvature : 1.0f;
+  test.appear_vanish = options_.appear_vanish;
+  if (normals && !curvatures) no_curvature_.assign(n, 0.0f);
+  const float* prev_c = curvatures ? prev_normals.curvature.data() : no_curvature_.data();
+  const float* cur_c = curvatures ? cur_normals.curvature.data() : no_curvature_.data();
+
+  Explanation why;
+  why.limit = test.limit;
+  why.cos_angle = test.cos_angle;
+  why.max_curvature = test.max_curvature;
+  why.search_px = options_.search_px;
+  why.shadow_fb = float(cur.intrinsics.fx * double(options_.baseline));
+  why.shadow_margin_px = options_.shadow_margin_px;
+  why.width = W, why.height = H;
+  why.prev = prev.points.data(), why.cur = cur.points.data();
+  if (normals) {
+    why.prev_n = prev_normals.normals.data(), why.cur_n = cur_normals.normals.data();
+    why.prev_c = prev_c, why.cur_c = cur_c;
+  }
+
+  // The change image, padded by a border of zeros so the neighbour test needs no bounds checks.
+  changed_.assign(stride * std::size_t(H + 2), 0);
+  r.width = W, r.height = H;
+  r.mask.resize(n);
+  const int threads = options_.threads;
+  parallel_for(
+      std::size_t(H), threads,
+      [&](std::size_t v) {
+        const std::size_t i = v * std::size_t(W);
+        std::uint8_t* out = changed_.data() + (v + 1) * stride + 1;
+        const float* p = prev.points[i].data();
+        const float* c = cur.points[i].data();
+        if (normals)
+          candidate_row_turn(p, c, prev_normals.normals[i].data(), cur_normals.normals[i].data(),
+                             prev_c + i, cur_c + i, W, test, out);
+        else
+          candidate_row(p, c, W, test, out);
+        why.apply(int(v), out);
+      },
+      kRowGrain);
+  row_counts_.resize(2 * std::size_t(H));
+  parallel_for(
+      std::size_t(H), threads,
+      [&](std::size_t v) {
+        neighbour_row(changed_.data() + (v + 1) * stride + 1, stride, W, options_.min_neighbours,
+                      r.mask.data() + v * std::size_t(W), &row_counts_[2 * v]);
+      },
+      kRowGrain);
+  r.changed_pixels = r.kept_pixels = 0;
+  for (int v = 0; v < H; ++v) {
+    r.changed_pixels += std::size_t(row_counts_[2 * std::size_t(v)]);
+    r.kept_pixels += std::size_t(row_counts_[2 * std::size_t(v) + 1]);
+  }
+
+  const std::vector<RegionSpan> spans =
+      connected_regions(r.mask, W, H, options_.min_region_pixels, region_pixels_);
+
+  // Regions and moving points, one thread: sums in a fixed order.
+  r.regions.clear();
+  r.moving_pixels = 0;
+  for (const RegionSpan& s : spans) {
+    MotionRegion g;
+    g.u_min = W, g.v_min = H, g.u_max = -1, g.v_max = -1;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t q = s.begin; q < s.end; ++q) {
+      const int p = region_pixels_[q];
+      const int v = p / W, u = p - v * W;
+      g.u_min = std::min(g.u_min, u), g.u_max = std::max(g.u_max, u);
+      g.v_min = std::min(g.v_min, v), g.v_max = std::max(g.v_max, v);
+      const std::uint8_t f = r.mask[std::size_t(p)];
+      g.moved_here += (f & MotionFlags::kMovedHere) != 0;
+      g.moved_away += (f & MotionFlags::kMovedAway) != 0;
+      if ((f & MotionFlags::kMovedHere) && cur.valid(std::size_t(p))) {
+        sum += cur.points[std::size_t(p)].cast<double>();
+        ++g.points;
+      }
+    }
+    g.pixels = int(s.size());
+    if (g.points > 0) g.centroid = (sum / g.points).cast<float>();
+    r.moving_pixels += s.size();
+    r.regions.push_back(g);
+  }
+  r.moving_indices.clear();
+  r.moving_points.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + 8 <= n && i % 8 == 0) {  // the mask is mostly empty: skip it a word at a time
+      std::uint64_t word;
+      std::memcpy(&word, &r.mask[i], 8);
+      if (word == 0) {
+        i += 7;
+        continue;
+      }
+    }
+    if ((r.mask[i] & MotionFlags::kMovedHere) && cur.valid(i)) {
+      r.moving_indices.push_back(int(i));
+      r.moving_points.push_back(cur.points[i]);
+    }
+  }
+}
+
+}  // namespace kinsim::core

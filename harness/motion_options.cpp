@@ -1,0 +1,103 @@
+#include "harness/motion_options.hpp"
+
+#include "harness/command.hpp"
+
+namespace kinsim::cli {
+
+void MotionCliOptions::add_to(CLI::App* cmd) {
+  core::MotionOptions& m = motion;
+  cmd->add_option("--sigma-factor", m.depth.sigma_factor,
+                  "Depth threshold: multiples of the Kinect axial sigma (Nguyen et al. 2012)")
+      ->capture_default_str();
+  cmd->add_option("--step-factor", m.depth.step_factor,
+                  "Depth threshold: multiples of the disparity step z^2/(8 f b)")
+      ->capture_default_str();
+  cmd->add_option("--fb", m.depth.fb, "Focal length x baseline of the sensor (px m)")
+      ->capture_default_str();
+  cmd->add_option("--angle", m.normal_angle_deg, "Normal turn that counts as motion (degrees)")
+      ->capture_default_str();
+  cmd->add_option("--max-curvature", m.max_curvature,
+                  "Normals with a larger curvature are not trusted for the turn test (0: all)")
+      ->capture_default_str();
+  cmd->add_option("--baseline", m.baseline,
+                  "Projector baseline for the shadow test (m, projector at +x; 0: no test)")
+      ->capture_default_str();
+  cmd->add_option("--shadow-margin", m.shadow_margin_px,
+                  "Pixels of correlation-window dropouts beside a shadow")
+      ->capture_default_str();
+  cmd->add_flag("--no-appear-vanish{false}", m.appear_vanish,
+                "Pixels with a return in one frame only do not count as moving");
+  cmd->add_option("--search", m.search_px,
+                  "A change matched by the other frame within this many pixels is no motion")
+      ->capture_default_str();
+  cmd->add_option("--min-neighbours", m.min_neighbours,
+                  "Moving 8-neighbours a moving pixel needs (0-8)")
+      ->capture_default_str();
+  cmd->add_option("--min-region", m.min_region_pixels, "Smallest region kept (pixels)")
+      ->capture_default_str();
+  cmd->add_option("--normals", normal_method, "Normals when needed: fast or exact")
+      ->capture_default_str();
+  cmd->add_option("--normal-radius", normal_radius, "Radius of exact normals (m)")
+      ->capture_default_str();
+  cmd->add_option("--normal-window", normal_window_px, "Window of fast normals (pixels)")
+      ->capture_default_str();
+}
+
+void MotionCliOptions::validate() const {
+  const core::MotionOptions& m = motion;
+  if (!(m.depth.sigma_factor >= 0) || !(m.depth.step_factor >= 0))
+    throw UsageError("--sigma-factor and --step-factor must be >= 0");
+  if (!(m.depth.fb > 0)) throw UsageError("--fb must be > 0");
+  if (!(m.normal_angle_deg > 0 && m.normal_angle_deg <= 180))
+    throw UsageError("--angle must be in (0, 180] degrees");
+  if (!(m.max_curvature >= 0)) throw UsageError("--max-curvature must be >= 0");
+  if (!(m.baseline >= 0)) throw UsageError("--baseline must be >= 0 (metres)");
+  if (m.shadow_margin_px < 0) throw UsageError("--shadow-margin must be >= 0");
+  if (m.search_px < 0 || m.search_px > 5) throw UsageError("--search must be in 0..5 pixels");
+  if (m.min_neighbours < 0 || m.min_neighbours > 8)
+    throw UsageError("--min-neighbours must be in 0..8");
+  if (m.min_region_pixels < 1) throw UsageError("--min-region must be >= 1");
+  if (normal_method != "fast" && normal_method != "exact")
+    throw UsageError("--normals must be fast or exact, not '" + normal_method + "'");
+  if (!(normal_radius > 0)) throw UsageError("--normal-radius must be > 0 (metres)");
+  if (!(normal_window_px >= 1)) throw UsageError("--normal-window must be >= 1 (pixels)");
+}
+
+core::NormalOptions MotionCliOptions::normal_options(int threads) const {
+  core::NormalOptions n;
+  n.method = normal_method == "exact" ? core::NormalMethod::kExact : core::NormalMethod::kFast;
+  n.radius = normal_radius;
+  n.normal_smoothing_size = normal_window_px;
+  n.threads = threads;
+  return n;
+}
+
+nlohmann::json MotionCliOptions::json() const {
+  const core::MotionOptions& m = motion;
+  const core::DepthChangeThreshold& d = m.depth;
+  nlohmann::json normals = {{"method", normal_method}};
+  if (normal_method == "exact")
+    normals["radius_m"] = normal_radius;
+  else
+    normals["window_px"] = normal_window_px;
+  return {{"depth_threshold",
+           {{"formula", "sigma_factor * sigma_z(z) + step_factor * z^2 / (steps_per_px * fb)"},
+            {"sigma_z", "base + quadratic * (z - z_offset)^2"},
+            {"base_m", d.base},
+            {"quadratic_m_per_m2", d.quadratic},
+            {"z_offset_m", d.z_offset},
+            {"sigma_factor", d.sigma_factor},
+            {"fb_px_m", d.fb},
+            {"steps_per_px", d.steps_per_px},
+            {"step_factor", d.step_factor}}},
+          {"normal_angle_deg", m.normal_angle_deg},
+          {"max_curvature", m.max_curvature},
+          {"shadow", {{"baseline_m", m.baseline}, {"margin_px", m.shadow_margin_px}}},
+          {"appear_vanish", m.appear_vanish},
+          {"search_px", m.search_px},
+          {"min_neighbours", m.min_neighbours},
+          {"min_region_pixels", m.min_region_pixels},
+          {"normals", normals}};
+}
+
+}  // namespace kinsim::cli

@@ -1,0 +1,35 @@
+#pragma once
+/// The motion detector's parameters on the command line and in reports, shared by
+/// `kinsim motion` and `kinsim validate-motion`.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/motion/motion_detection.hpp"
+#include "core/normals/normal_estimation.hpp"
+
+namespace kinsim::cli {
+
+struct MotionCliOptions {
+  core::MotionOptions motion;
+  /// Normals for the turn test when the input has none: method and radius.
+  std::string normal_method = "fast";
+  float normal_radius = 0.03f;
+  /// Fast method's window. 20 rather than IntegralImageNormalEstimation's 10: at 1.5-3 m the
+  /// Kinect's disparity steps tilt 10-pixel windows by 4-14 deg (median) from frame to frame,
+  /// 20-pixel windows by about 1 deg.
+  float normal_window_px = 20.0f;
+
+  /// Adds --sigma-factor, --step-factor, --fb, --angle, --max-curvature, --baseline,
+  /// --shadow-margin, --no-appear-vanish, --search, --min-neighbours,
+  /// --min-region, --normals, --normal-radius.
+  void add_to(CLI::App* cmd);
+  /// Throws UsageError for values out of range.
+  void validate() const;
+  core::NormalOptions normal_options(int threads) const;
+  nlohmann::json json() const;
+};
+
+}  // namespace kinsim::cli

@@ -1,0 +1,62 @@
+#pragma once
+/// kinsim validate-motion: motion detection on a rendered sequence, pixel by pixel against the
+/// renderer's ground-truth motion mask.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/motion/motion_detection.hpp"
+#include "core/normals/normal_estimation.hpp"
+#include "render/frame/frame.hpp"
+#include "render/sequence/sequence_renderer.hpp"
+
+namespace kinsim::cli {
+
+struct MotionValidationOptions {
+  core::MotionOptions motion;
+  /// Normals estimated from the (noisy) points of each frame, as a real sensor's cloud gives
+  /// them: the renderer's geometric normals would be knowledge no sensor has.
+  core::NormalOptions normals = default_normals();
+  int threads = 0;
+
+  static core::NormalOptions default_normals() {
+    core::NormalOptions n;
+    n.method = core::NormalMethod::kFast;
+    return n;
+  }
+};
+
+/// Pixel counts of one frame pair (previous frame index - 1, current frame index).
+/// Ground truth: pixels whose motion flags (kMovedHere | kMovedAway) are non-zero. Observable:
+/// of those, the ones with a return in at least one of the two frames; where neither frame
+/// has a return there is nothing to measure.
+struct MotionFrameFigures {
+  int frame = 0;
+  std::int64_t ground_truth = 0, observable = 0, detected = 0;
+  std::int64_t true_positive = 0, false_positive = 0, false_negative = 0;  ///< of observable
+  int regions = 0;
+};
+
+struct MotionValidation {
+  std::string scene, sensor, noise;
+  int frames = 0;
+  std::vector<MotionFrameFigures> pairs;  ///< frames 1 .. frames - 1
+  MotionFrameFigures total;               ///< summed over the pairs (frame = pair count)
+  double precision() const;               ///< TP / (TP + FP)
+  double recall() const;                  ///< TP / observable ground truth
+  double recall_all() const;              ///< TP / all ground truth
+  double normals_ms = 0, motion_ms = 0;   ///< medians per frame (informative, not golden)
+};
+
+/// What the demo draws: every frame with its estimated normals, and from frame 1 on the
+/// detection against the previous frame.
+using MotionFrameSink = std::function<void(const Frame& frame, const core::NormalCloud& normals,
+                                           const core::MotionResult* detection)>;
+
+/// Renders the renderer's sequence and runs normals and motion detection on every frame.
+MotionValidation validate_motion(SequenceRenderer& renderer, const MotionValidationOptions& options,
+                                 const MotionFrameSink& sink = {});
+
+}  // namespace kinsim::cli

@@ -1,0 +1,161 @@
+/// kinsim validate-motion: motion detection on the default sequence (noise on) against the
+/// renderer's ground-truth mask; writes report.json and exits non-zero if a criterion fails.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/command.hpp"
+#include "harness/motion_options.hpp"
+#include "harness/motion_pictures.hpp"
+#include "harness/motion_validation.hpp"
+#include "harness/scene_options.hpp"
+#include "render/io/atomic_file.hpp"
+#include "render/io/png_io.hpp"
+
+namespace kinsim::cli {
+
+namespace {
+
+using nlohmann::json;
+
+/// The targets, over the whole sequence.
+constexpr double kMinPrecision = 0.95;
+constexpr double kMinRecall = 0.90;
+
+struct ValidateMotionArgs {
+  SceneOptions scene;
+  MotionCliOptions options;
+  std::string out = "out/validate-motion";
+  std::string golden;
+  bool pictures = false;
+  int threads = 0;
+};
+
+json num(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+json figures_json(const MotionFrameFigures& f) {
+  return {{"ground_truth", f.ground_truth},
+          {"observable", f.observable},
+          {"detected", f.detected},
+          {"true_positive", f.true_positive},
+          {"false_positive", f.false_positive},
+          {"false_negative", f.false_negative},
+          {"regions", f.regions}};
+}
+
+json report_json(const MotionValidation& v, const MotionCliOptions& o) {
+  const bool precision_ok = v.precision() >= kMinPrecision;
+  const bool recall_ok = v.recall() >= kMinRecall;
+  json j;
+  j["all_criteria_met"] = precision_ok && recall_ok;
+  j["criteria"] = json::array({{{"name", "precision"},
+                                {"measured", num(v.precision())},
+                                {"minimum", kMinPrecision},
+                                {"passed", precision_ok}},
+                               {{"name", "recall"},
+                                {"measured", num(v.recall())},
+                                {"minimum", kMinRecall},
+                                {"passed", recall_ok}}});
+  j["definitions"] = {
+      {"ground_truth",
+       "pixels of frame i (i >= 1) whose ground-truth motion flags "
+       "(kMovedHere | kMovedAway: the surface seen now, or seen in frame i-1, "
+       "moved between frames i-1 and i) are non-zero"},
+      {"observable", "ground-truth pixels with a depth return in frame i-1 or frame i"},
+      {"precision", "true_positive / detected, summed over every frame pair"},
+      {"recall", "true_positive / observable, summed over every frame pair"},
+      {"recall_all", "true_positive / ground_truth (unobservable pixels count as missed)"}};
+  j["scene"] = v.scene;
+  j["sensor"] = v.sensor;
+  j["noise"] = v.noise;
+  j["frames"] = v.frames;
+  j["options"] = o.json();
+  j["precision"] = num(v.precision());
+  j["recall"] = num(v.recall());
+  j["recall_all"] = num(v.recall_all());
+  j["total"] = figures_json(v.total);
+  json pairs = json::array();
+  for (const MotionFrameFigures& f : v.pairs) {
+    json p = figures_json(f);
+    p["frame"] = f.frame;
+    pairs.push_back(p);
+  }
+  j["pairs"] = pairs;
+  return j;
+}
+
+void run_validate_motion(const ValidateMotionArgs& a) {
+  a.options.validate();
+  if (a.threads < 0) throw UsageError("--threads must be >= 0");
+  const SceneSpec spec = a.scene.load();
+  MotionValidationOptions options;
+  options.motion = a.options.motion;
+  options.normals = a.options.normal_options(a.threads);
+  options.threads = a.threads;
+  SequenceRenderer renderer(spec, RenderOptions{a.threads});
+  const std::filesystem::path dir(a.out);
+  const float near = float(spec.sensor.min_range), far = float(spec.sensor.max_range);
+  MotionFrameSink sink;
+  if (a.pictures)
+    sink = [&](const Frame& f, const core::NormalCloud& n, const core::MotionResult* d) {
+      char name[16];
+      std::snprintf(name, sizeof name, "%06d.png", f.index);
+      const Picture normals = normals_picture(n.normals, f.width(), f.height());
+      write_png_rgb8(dir / "normals" / name, normals.width, normals.height, normals.rgb.data());
+      if (!d) return;
+      const Picture p =
+          motion_truth_picture(f.depth, d->mask, f.motion, f.width(), f.height(), near, far);
+      write_png_rgb8(dir / "detected" / name, p.width, p.height, p.rgb.data());
+    };
+  const MotionValidation v = validate_motion(renderer, options, sink);
+
+  const json report = report_json(v, a.options);
+  const std::string text = report.dump(2) + "\n";
+  write_file_atomic(dir / "report.json", text);
+  if (!a.golden.empty()) write_file_atomic(a.golden, text);
+
+  std::printf("frame  ground truth  observable  detected    TP      FP      FN  regions\n");
+  for (const MotionFrameFigures& f : v.pairs)
+    std::printf("%5d  %12lld  %10lld  %8lld  %6lld  %6lld  %6lld  %7d\n", f.frame,
+                (long long)f.ground_truth, (long long)f.observable, (long long)f.detected,
+                (long long)f.true_positive, (long long)f.false_positive,
+                (long long)f.false_negative, f.regions);
+  std::printf("\n%s, %s, noise %s, %d frames:\n", v.scene.c_str(), v.sensor.c_str(),
+              v.noise.c_str(), v.frames);
+  std::printf("  precision %.4f (>= %.2f)  recall %.4f (>= %.2f)  recall incl. unobservable %.4f\n",
+              v.precision(), kMinPrecision, v.recall(), kMinRecall, v.recall_all());
+  std::printf("  median per frame: normals %.2f ms, motion detection %.2f ms (not a benchmark)\n",
+              v.normals_ms, v.motion_ms);
+  std::printf("  report: %s/report.json\n", a.out.c_str());
+  if (!report["all_criteria_met"].get<bool>())
+    throw std::runtime_error("validate-motion: precision or recall below target (see " + a.out +
+                             "/report.json)");
+}
+
+}  // namespace
+
+void add_validate_motion_command(CLI::App& app) {
+  auto a = std::make_shared<ValidateMotionArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "validate-motion",
+      "Motion detection on a rendered sequence against the ground-truth motion mask");
+  cmd->add_option("scene", a->scene.scene, "Scene YAML (default: the built-in default scene)");
+  a->scene.add_overrides(cmd);
+  a->options.add_to(cmd);
+  cmd->add_option("--out", a->out, "Folder for report.json");
+  cmd->add_option("--golden", a->golden, "Also write report.json to this file");
+  cmd->add_flag("--pictures", a->pictures,
+                "Also write DIR/detected/N.png (green: detected and moving, red: detected only, "
+                "yellow: missed) and DIR/normals/N.png");
+  cmd->add_option("--threads", a->threads, "Threads (0 = all cores)");
+  cmd->callback([a] { run_validate_motion(*a); });
+}
+
+}  // namespace kinsim::cli
