@@ -1,5 +1,8 @@
 #include "harness/motion_options.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include "harness/command.hpp"
 
 namespace kinsim::cli {
@@ -72,27 +75,38 @@ core::NormalOptions MotionCliOptions::normal_options(int threads) const {
   return n;
 }
 
+namespace {
+
+/// A float parameter as the decimal it was written as (0.0012, not 0.0012000000569969416).
+double decimal(float f) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.7g", double(f));
+  return std::strtod(buf, nullptr);
+}
+
+}  // namespace
+
 nlohmann::json MotionCliOptions::json() const {
   const core::MotionOptions& m = motion;
   const core::DepthChangeThreshold& d = m.depth;
   nlohmann::json normals = {{"method", normal_method}};
   if (normal_method == "exact")
-    normals["radius_m"] = normal_radius;
+    normals["radius_m"] = decimal(normal_radius);
   else
-    normals["window_px"] = normal_window_px;
+    normals["window_px"] = decimal(normal_window_px);
   return {{"depth_threshold",
            {{"formula", "sigma_factor * sigma_z(z) + step_factor * z^2 / (steps_per_px * fb)"},
             {"sigma_z", "base + quadratic * (z - z_offset)^2"},
-            {"base_m", d.base},
-            {"quadratic_m_per_m2", d.quadratic},
-            {"z_offset_m", d.z_offset},
-            {"sigma_factor", d.sigma_factor},
-            {"fb_px_m", d.fb},
-            {"steps_per_px", d.steps_per_px},
-            {"step_factor", d.step_factor}}},
-          {"normal_angle_deg", m.normal_angle_deg},
-          {"max_curvature", m.max_curvature},
-          {"shadow", {{"baseline_m", m.baseline}, {"margin_px", m.shadow_margin_px}}},
+            {"base_m", decimal(d.base)},
+            {"quadratic_m_per_m2", decimal(d.quadratic)},
+            {"z_offset_m", decimal(d.z_offset)},
+            {"sigma_factor", decimal(d.sigma_factor)},
+            {"fb_px_m", decimal(d.fb)},
+            {"steps_per_px", decimal(d.steps_per_px)},
+            {"step_factor", decimal(d.step_factor)}}},
+          {"normal_angle_deg", decimal(m.normal_angle_deg)},
+          {"max_curvature", decimal(m.max_curvature)},
+          {"shadow", {{"baseline_m", decimal(m.baseline)}, {"margin_px", m.shadow_margin_px}}},
           {"appear_vanish", m.appear_vanish},
           {"search_px", m.search_px},
           {"min_neighbours", m.min_neighbours},

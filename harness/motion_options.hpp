@@ -17,9 +17,9 @@ struct MotionCliOptions {
   /// Normals for the turn test when the input has none: method and radius.
   std::string normal_method = "fast";
   float normal_radius = 0.03f;
-  /// Fast method's window. 20 rather than IntegralImageNormalEstimation's 10: at 1.5-3 m the
-  /// Kinect's disparity steps tilt 10-pixel windows by 4-14 deg (median) from frame to frame,
-  /// 20-pixel windows by about 1 deg.
+  /// Fast method's window. 20 rather than IntegralImageNormalEstimation's 10: at 1.5-3.5 m the
+  /// Kinect's disparity steps tilt 10-pixel windows by 4-18 deg (median) from frame to frame,
+  /// 30-pixel windows by 0.9-1.5 deg; 20 gave the best precision and recall (validate-motion).
   float normal_window_px = 20.0f;
 
   /// Adds --sigma-factor, --step-factor, --fb, --angle, --max-curvature, --baseline,

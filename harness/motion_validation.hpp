@@ -17,15 +17,10 @@ namespace kinsim::cli {
 struct MotionValidationOptions {
   core::MotionOptions motion;
   /// Normals estimated from the (noisy) points of each frame, as a real sensor's cloud gives
-  /// them: the renderer's geometric normals would be knowledge no sensor has.
-  core::NormalOptions normals = default_normals();
+  /// them: the renderer's geometric normals would be knowledge no sensor has. The fast method
+  /// goes through estimate_motion_normals (border filled).
+  core::NormalOptions normals;
   int threads = 0;
-
-  static core::NormalOptions default_normals() {
-    core::NormalOptions n;
-    n.method = core::NormalMethod::kFast;
-    return n;
-  }
 };
 
 /// Pixel counts of one frame pair (previous frame index - 1, current frame index).

@@ -29,7 +29,8 @@ struct MotionOptions {
   /// ... or when both normals are known and turn by more than this. Bedkowski compares normals
   /// to catch surfaces that slide along themselves: the middle of the default scene's rolling
   /// ball keeps its depth within a disparity step but its normals turn by ~13 deg a frame,
-  /// while static surfaces' 20-pixel fast normals turn by ~1 deg (median, 1.5-3 m).
+  /// while static surfaces' fast normals over 30-pixel windows turn by 0.9-1.5 deg (median,
+  /// 1.5-3.5 m).
   float normal_angle_deg = 8.0f;
   /// Normals whose curvature (λ0 / (λ0 + λ1 + λ2)) exceeds this are not trusted for the turn
   /// test: their window spans an edge or a crease, and moves with what is beside it. 0: off.
