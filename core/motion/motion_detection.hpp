@@ -76,7 +76,7 @@ struct MotionResult {
   /// surfaces that moved, where they are now), in raster order, with their pixel indices.
   std::vector<int> moving_indices;
   std::vector<Eigen::Vector3f> moving_points;
-  std::size_t changed_pixels = 0;  ///< before the clean-up
+  std::size_t changed_pixels = 0;  ///< flagged by the per-pixel tests, before the clean-up
   std::size_t kept_pixels = 0;     ///< after the neighbour test, before the region test
   std::size_t moving_pixels = 0;   ///< after both clean-ups: the mask's non-zero pixels
 };
