@@ -40,5 +40,8 @@ std::vector<std::string> core_bench_sections();
 
 /// {"kinect-vga": {"input": {...}, "normals_exact": [...], ...}, "kinect-qvga": {...}}
 nlohmann::json bench_core(const CoreBenchOptions& options);
+/// {"kinect-vga": {"ms_per_frame", "normals_ms_per_frame", ...}, "kinect-qvga": {...}}: median
+/// motion detection time per frame pair of the default sequence; normals are not in the time.
+nlohmann::json bench_motion(const BenchOptions& options);
 
 }  // namespace kinsim::cli

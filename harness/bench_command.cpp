@@ -1,5 +1,6 @@
 /// kinsim bench SUITE: prints a table, optionally writes JSON.
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -15,8 +16,10 @@ void add_bench_command(CLI::App& app) {
   auto suite = std::make_shared<std::string>("render");
   CLI::App* cmd =
       app.add_subcommand("bench", "Benchmarks (medians; ratios measured in the same run)");
-  cmd->add_option("suite", *suite, "Suite: render (the virtual Kinect) or core (vs PCL 1.13)")
-      ->check(CLI::IsMember({"render", "core"}));
+  cmd->add_option("suite", *suite,
+                  "Suite: render (the virtual Kinect), core (vs PCL 1.13; motion detection "
+                  "included) or motion (motion detection alone)")
+      ->check(CLI::IsMember({"render", "core", "motion"}));
   cmd->add_option("--scene", o->scene.scene, "Scene YAML (default: the built-in default scene)");
   cmd->add_option("--sensor", o->sensor, "kinect-vga or kinect-qvga (default: both)");
   cmd->add_option("--threads", o->threads, "Threads (0 = all cores)");
@@ -31,7 +34,7 @@ void add_bench_command(CLI::App& app) {
                   "normals, 0.03 for PFH, 0.02 for FPFH)")
       ->delimiter(',');
   cmd->add_option("--sections", core->sections,
-                  "core: comma-separated subset of normals-exact, normals-fast, pfh, fpfh")
+                  "core: comma-separated subset of normals-exact, normals-fast, pfh, fpfh, motion")
       ->delimiter(',');
   cmd->add_option("--repeat", core->repeat, "core: timed kinsim runs per measurement (median)")
       ->check(CLI::Range(1, 1000));
@@ -45,10 +48,18 @@ void add_bench_command(CLI::App& app) {
       core->scene.scene = o->scene.scene;
       core->sensor = o->sensor;
       core->threads = o->threads;
-      result["core"] = bench_core(*core);
-    } else {
-      result["render"] = bench_render(*o);
+      // Motion detection times a rendered sequence, not the one cloud the other sections share.
+      std::vector<std::string>& sections = core->sections;
+      const auto motion = std::find(sections.begin(), sections.end(), "motion");
+      const bool all = sections.empty(), with_motion = all || motion != sections.end();
+      if (motion != sections.end()) sections.erase(motion);
+      if (all || !sections.empty()) result["core"] = bench_core(*core);
+      if (with_motion && core->cloud.empty())
+        for (auto& [sensor, figures] : bench_motion(*o).items())
+          result["core"][sensor]["motion"] = figures;
     }
+    if (*suite == "render") result["render"] = bench_render(*o);
+    if (*suite == "motion") result["motion"] = bench_motion(*o);
     if (!o->json.empty()) write_file_atomic(o->json, result.dump(2) + "\n");
   });
 }

@@ -27,5 +27,7 @@ void add_normals_command(CLI::App& app);
 void add_describe_command(CLI::App& app);
 void add_mesh_command(CLI::App& app);
 void add_dataset_command(CLI::App& app);
+void add_motion_command(CLI::App& app);
+void add_validate_motion_command(CLI::App& app);
 
 }  // namespace kinsim::cli

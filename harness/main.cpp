@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
   add_describe_command(app);
   add_mesh_command(app);
   add_dataset_command(app);
+  add_motion_command(app);
+  add_validate_motion_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
