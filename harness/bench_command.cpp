@@ -54,9 +54,11 @@ void add_bench_command(CLI::App& app) {
       const bool all = sections.empty(), with_motion = all || motion != sections.end();
       if (motion != sections.end()) sections.erase(motion);
       if (all || !sections.empty()) result["core"] = bench_core(*core);
-      if (with_motion && core->cloud.empty())
-        for (auto& [sensor, figures] : bench_motion(*o).items())
-          result["core"][sensor]["motion"] = figures;
+      if (with_motion && core->cloud.empty()) {
+        const nlohmann::json motion_figures = bench_motion(*o);
+        for (auto it = motion_figures.begin(); it != motion_figures.end(); ++it)
+          result["core"][it.key()]["motion"] = it.value();
+      }
     }
     if (*suite == "render") result["render"] = bench_render(*o);
     if (*suite == "motion") result["motion"] = bench_motion(*o);
