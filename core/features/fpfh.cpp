@@ -1,56 +1,111 @@
 /// FPFHEstimation's computeFeature: an SPFH (pairs of a point with each of its neighbours, 11
 /// bins per angle feature, 100 / (k − 1) per pair) once for every point in the union of the
 /// query neighbourhoods, then per query the SPFHs of its neighbours weighted by 1 / squared
-/// distance, summed in search order, each block rescaled to sum to 100.
+/// distance, summed in PCL's search order, each block rescaled to sum to 100.
+///
+/// An SPFH bin is a function of its pair count (repeated_sum.hpp), so SPFHs take their
+/// neighbours in window order through the vectorized pair kernel. The weighted sum is not: its
+/// float additions round differently in another order, so each query's neighbours are sorted
+/// as PCL's radius search returns them first.
 
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <cstdint>
 #include <limits>
 #include <memory>
 
+#include "common/huge_pages.hpp"
 #include "common/parallel.hpp"
+#include "common/simd.hpp"
 #include "core/features/descriptor_detail.hpp"
 #include "core/features/descriptors.hpp"
+#include "core/features/neighbourhood.hpp"
+#include "core/features/pair_bins.hpp"
+#include "core/features/repeated_sum.hpp"
 
 namespace kinsim::core {
 
 namespace {
 
+constexpr auto kHistogram = detail::PairHistogram::kFpfh;
 constexpr int kBins = 11;
+constexpr int kSignature = 3 * kBins;
 
-void point_spfh(const DescriptorInput& in, int p, const std::vector<int>& nb, float* h) {
-  std::fill(h, h + 3 * kBins, 0.0f);
-  const float incr = 100.0f / static_cast<float>(nb.size() - 1);
-  for (const int q : nb) {
-    if (q == p) continue;
-    float f1, f2, f3, f4;
-    if (!pair_features(in.points[p], in.normals[p], in.points[q], in.normals[q], f1, f2, f3, f4))
-      continue;
-    h[detail::angle_bin(f1, kBins)] += incr;
-    h[kBins + detail::cosine_bin(f2, kBins)] += incr;
-    h[2 * kBins + detail::cosine_bin(f3, kBins)] += incr;
+/// SPFH of point p with normal np over its neighbourhood (PCL's computePointSPFHSignature):
+/// pairs (p, q) with p as the source, as PCL calls computePairFeatures. The pair of p with
+/// itself (and with any point at its position) has f4 = 0 and no feature, as PCL's skip gives.
+void point_spfh(const Eigen::Vector3f& p, const Eigen::Vector3f& np,
+                const detail::Neighbourhood& nb, std::vector<std::int32_t>& codes,
+                std::vector<std::uint32_t>& special, detail::RepeatedSums& sums, float* h) {
+  const std::size_t k = nb.size();
+  codes.resize(k);
+  special.resize(k);
+  const detail::PairSource source{p.x(), p.y(), p.z(), np.x(), np.y(), np.z()};
+  const detail::PairTargets targets = nb.targets();
+  detail::pair_bin_codes(kHistogram, source, targets, k, /*source_first_in_pcl=*/true,
+                         codes.data());
+  /// A code's three bytes index the 33 bins; special codes count into entry 33.
+  constexpr std::int32_t kSpecialBins = kSignature | kSignature << 8 | kSignature << 16;
+  std::array<std::uint32_t, kSignature + 1> counts{};
+  std::size_t m = 0;
+  for (std::size_t j = 0; j < k; ++j) {
+    const std::int32_t code = codes[j];
+    const bool is_special = detail::is_special(code);
+    special[m] = std::uint32_t(j);
+    m += is_special;
+    const std::int32_t c = is_special ? kSpecialBins : code;
+    ++counts[c & 255], ++counts[(c >> 8) & 255], ++counts[c >> 16];
   }
+  if (m > 0) {
+    detail::settle_special_codes(kHistogram, source, targets, special.data(), m, codes.data());
+    for (std::size_t s = 0; s < m; ++s) {
+      const std::size_t j = special[s];
+      std::int32_t c = codes[j];
+      int bins[3];
+      if (c == detail::kNeedsExactPath)
+        c = detail::exact_pair_bins(p, np, {nb.x[j], nb.y[j], nb.z[j]},
+                                    {nb.nx[j], nb.ny[j], nb.nz[j]}, kBins, bins)
+                ? detail::plain_code(kHistogram, bins)
+                : detail::kNoFeature;
+      if (c >= 0) ++counts[c & 255], ++counts[(c >> 8) & 255], ++counts[c >> 16];
+    }
+  }
+  sums.reset(100.0f / static_cast<float>(k - 1));
+  for (int b = 0; b < kSignature; ++b) h[b] = sums(counts[b]);
 }
 
-/// PCL's weightPointSPFHSignature: float products, float bins, double block sums.
-void weight_spfh(const std::vector<float>& spfh, const std::vector<int>& row,
-                 const std::vector<int>& nb, const std::vector<float>& d2, FpfhSignature& h) {
-  h.fill(0.0f);
-  double sum[3] = {0.0, 0.0, 0.0};
-  for (std::size_t k = 0; k < nb.size(); ++k) {
+/// PCL's weightPointSPFHSignature over neighbours in PCL's order: float products and float
+/// bins in that order; the block sums in double (PCL adds them bin after bin, here per bin and
+/// then the bins: the same to double rounding, far below the float result's).
+KINSIM_SIMD_CLONES
+void weight_spfh(const float* __restrict spfh, const int* __restrict rows,
+                 const float* __restrict d2, std::size_t count, float* __restrict out) {
+  float h[kSignature] = {};
+  double sum[kSignature] = {};
+  for (std::size_t k = 0; k < count; ++k) {
     if (d2[k] == 0) continue;
     const float weight = 1.0f / d2[k];
-    const float* s = &spfh[std::size_t(row[nb[k]]) * 3 * kBins];
-    for (int b = 0; b < 3 * kBins; ++b) {
+    const float* s = spfh + std::size_t(rows[k]) * kSignature;
+    for (int b = 0; b < kSignature; ++b) {
       const float v = s[b] * weight;
-      sum[b / kBins] += v;
       h[b] += v;
+      sum[b] += v;
     }
   }
   for (int f = 0; f < 3; ++f) {
-    const double scale = sum[f] != 0 ? 100.0 / sum[f] : 0.0;
-    for (int b = f * kBins; b < (f + 1) * kBins; ++b) h[b] = static_cast<float>(h[b] * scale);
+    double block = 0.0;
+    for (int b = f * kBins; b < (f + 1) * kBins; ++b) block += sum[b];
+    const double scale = block != 0 ? 100.0 / block : 0.0;
+    for (int b = f * kBins; b < (f + 1) * kBins; ++b) out[b] = static_cast<float>(h[b] * scale);
   }
+}
+
+bool is_every_point(const std::vector<int>& indices, std::size_t n) {
+  if (indices.size() != n) return false;
+  for (std::size_t i = 0; i < n; ++i)
+    if (indices[i] != int(i)) return false;
+  return true;
 }
 
 }  // namespace
@@ -59,48 +114,58 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
                                         float radius, int threads) {
   detail::check_query_indices(indices, in.points.size());
   const std::size_t n = in.points.size();
+  const detail::NeighbourhoodFinder finder(in);
 
-  /// The union of the neighbourhoods; a flag per point set by any task (the same value, so the
-  /// result is independent of the order tasks run in).
-  std::unique_ptr<std::atomic<bool>[]> needed(new std::atomic<bool>[n]());
-  parallel_for_chunks(indices.size(), threads, 1, [&](std::size_t b, std::size_t e) {
-    std::vector<int> nb;
-    std::vector<float> d2;
-    for (std::size_t k = b; k < e; ++k) {
-      if (!in.points[indices[k]].allFinite()) continue;
-      in.search.radius_search(std::size_t(indices[k]), radius, nb, d2);
-      for (const int q : nb) needed[q].store(true, std::memory_order_relaxed);
-    }
-  });
+  /// The points that need an SPFH: the union of the neighbourhoods (every valid point when
+  /// every point is a query), a flag per point set by any task (the same value, so the result
+  /// does not depend on the order tasks run in).
   std::vector<int> row(n, -1), rows;
-  for (std::size_t i = 0; i < n; ++i)
-    if (needed[i].load(std::memory_order_relaxed)) {
-      row[i] = int(rows.size());
-      rows.push_back(int(i));
-    }
+  if (is_every_point(indices, n)) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (in.points[i].allFinite()) row[i] = int(rows.size()), rows.push_back(int(i));
+  } else {
+    std::unique_ptr<std::atomic<bool>[]> needed(new std::atomic<bool>[n]());
+    parallel_for_chunks(indices.size(), threads, 1, [&](std::size_t b, std::size_t e) {
+      detail::Neighbourhood nb;
+      for (std::size_t k = b; k < e; ++k) {
+        if (!in.points[indices[k]].allFinite()) continue;
+        finder.find(std::size_t(indices[k]), radius, nb, /*geometry=*/false);
+        for (const int q : nb.index) needed[q].store(true, std::memory_order_relaxed);
+      }
+    });
+    for (std::size_t i = 0; i < n; ++i)
+      if (needed[i].load(std::memory_order_relaxed))
+        row[i] = int(rows.size()), rows.push_back(int(i));
+  }
 
-  std::vector<float> spfh(rows.size() * 3 * kBins);
-  parallel_for_chunks(rows.size(), threads, 16, [&](std::size_t b, std::size_t e) {
-    std::vector<int> nb;
-    std::vector<float> d2;
+  std::vector<float> spfh = huge_page_vector<float>(rows.size() * kSignature);
+  parallel_for_chunks(rows.size(), threads, 64, [&](std::size_t b, std::size_t e) {
+    detail::Neighbourhood nb;
+    std::vector<std::int32_t> codes;
+    std::vector<std::uint32_t> special;
+    detail::RepeatedSums sums;
     for (std::size_t r = b; r < e; ++r) {
-      in.search.radius_search(std::size_t(rows[r]), radius, nb, d2);
-      point_spfh(in, rows[r], nb, &spfh[r * 3 * kBins]);
+      const std::size_t p = std::size_t(rows[r]);
+      finder.find(p, radius, nb, /*geometry=*/true);
+      point_spfh(in.points[p], in.normals[p], nb, codes, special, sums, &spfh[r * kSignature]);
     }
   });
 
-  std::vector<FpfhSignature> out(indices.size());
-  parallel_for_chunks(indices.size(), threads, 1, [&](std::size_t b, std::size_t e) {
-    std::vector<int> nb;
-    std::vector<float> d2;
+  std::vector<FpfhSignature> out = huge_page_vector<FpfhSignature>(indices.size());
+  parallel_for_chunks(indices.size(), threads, 64, [&](std::size_t b, std::size_t e) {
+    detail::Neighbourhood nb;
+    std::vector<int> nb_rows;
     for (std::size_t k = b; k < e; ++k) {
       const int q = indices[k];
-      if (in.points[q].allFinite()) in.search.radius_search(std::size_t(q), radius, nb, d2);
-      if (!in.points[q].allFinite() || nb.empty()) {
+      if (in.points[q].allFinite()) finder.find(std::size_t(q), radius, nb, /*geometry=*/false);
+      if (!in.points[q].allFinite() || nb.size() == 0) {
         out[k].fill(std::numeric_limits<float>::quiet_NaN());
         continue;
       }
-      weight_spfh(spfh, row, nb, d2, out[k]);
+      detail::NeighbourhoodFinder::sort_pcl_order(nb);
+      nb_rows.resize(nb.size());
+      for (std::size_t j = 0; j < nb.size(); ++j) nb_rows[j] = row[nb.index[j]];
+      weight_spfh(spfh.data(), nb_rows.data(), nb.sqr_distance.data(), nb.size(), out[k].data());
     }
   });
   return out;

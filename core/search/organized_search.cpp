@@ -69,6 +69,21 @@ int window_half_size(double focal, double lateral, double z, double r, double er
 
 }  // namespace
 
+PixelWindow OrganizedWindowSearch::window(std::size_t i, float radius) const {
+  const Eigen::Vector3f& q = cloud_.points[i];
+  const int w = cloud_.width, h = cloud_.height;
+  const int u = int(i % w), v = int(i / w);
+  const double r = radius;
+  const int hu = window_half_size(cloud_.intrinsics.fx, q.x(), q.z(), r, grid_error_px_, w);
+  const int hv = window_half_size(cloud_.intrinsics.fy, q.y(), q.z(), r, grid_error_px_, h);
+  PixelWindow win;
+  win.u0 = hu < 0 ? 0 : std::max(0, u - hu);
+  win.u1 = hu < 0 ? w - 1 : std::min(w - 1, u + hu);
+  win.v0 = hv < 0 ? 0 : std::max(0, v - hv);
+  win.v1 = hv < 0 ? h - 1 : std::min(h - 1, v + hv);
+  return win;
+}
+
 void OrganizedWindowSearch::radius_search(std::size_t i, float radius, std::vector<int>& indices,
                                           std::vector<float>& sqr_distances) const {
   indices.clear();
@@ -76,20 +91,15 @@ void OrganizedWindowSearch::radius_search(std::size_t i, float radius, std::vect
   const auto& pts = cloud_.points;
   const Eigen::Vector3f& q = pts[i];
   if (!q.allFinite()) return;
-  const int w = cloud_.width, h = cloud_.height;
-  const int u = int(i % w), v = int(i / w);
-  const double r = radius;
-  const int hu = window_half_size(cloud_.intrinsics.fx, q.x(), q.z(), r, grid_error_px_, w);
-  const int hv = window_half_size(cloud_.intrinsics.fy, q.y(), q.z(), r, grid_error_px_, h);
-  const int u0 = hu < 0 ? 0 : std::max(0, u - hu), u1 = hu < 0 ? w - 1 : std::min(w - 1, u + hu);
-  const int v0 = hv < 0 ? 0 : std::max(0, v - hv), v1 = hv < 0 ? h - 1 : std::min(h - 1, v + hv);
+  const PixelWindow win = window(i, radius);
+  const std::size_t w = std::size_t(cloud_.width);
 
   const float r2 = detail::squared_radius(radius);
   thread_local std::vector<std::uint64_t> found;
   found.clear();
-  for (int row = v0; row <= v1; ++row) {
+  for (int row = win.v0; row <= win.v1; ++row) {
     const std::size_t base = std::size_t(row) * w;
-    for (int col = u0; col <= u1; ++col) {
+    for (int col = win.u0; col <= win.u1; ++col) {
       const Eigen::Vector3f& p = pts[base + col];
       /// NaN coordinates fail the comparison, so invalid points drop out without a test.
       const float d2 = detail::squared_distance(q, p);

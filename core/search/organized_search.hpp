@@ -7,6 +7,11 @@
 
 namespace kinsim::core {
 
+/// Inclusive pixel bounds of the window a radius search scans.
+struct PixelWindow {
+  int u0 = 0, u1 = -1, v0 = 0, v1 = -1;
+};
+
 class OrganizedWindowSearch final : public RadiusSearch {
  public:
   /// `cloud` must be organized; its intrinsics bound the windows (estimate_intrinsics() gives
@@ -20,6 +25,12 @@ class OrganizedWindowSearch final : public RadiusSearch {
 
   /// Largest |pixel − projection| of any valid point under the cloud's intrinsics.
   double grid_error_px() const { return grid_error_px_; }
+
+  /// The pixels that hold every point within `radius` of the valid point `i` (the whole
+  /// image where no finite bound exists): callers that scan it themselves find the same
+  /// neighbours as radius_search, in row-major order.
+  PixelWindow window(std::size_t i, float radius) const;
+  const OrganizedCloud& cloud() const { return cloud_; }
 
  private:
   const OrganizedCloud& cloud_;

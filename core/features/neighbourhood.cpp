@@ -1,0 +1,146 @@
+/// The window scan works on one image row at a time: squared distances of the row's pixels
+/// into a buffer (a loop the compiler vectorizes), then the pixels strictly inside r² kept.
+/// Distances are formed as squared_distance forms them, so the kept set and the distances are
+/// radius_search's to the bit.
+
+#include "core/features/neighbourhood.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+#include "common/huge_pages.hpp"
+#include "common/simd.hpp"
+#include "core/search/organized_search.hpp"
+#include "core/search/sorted_neighbours.hpp"  // squared_radius
+
+namespace kinsim::core::detail {
+
+namespace {
+
+/// Appends the pixels [first, first + count) of the arrays whose squared distance to q is
+/// below r2 (NaN points fail the test); returns how many were appended.
+KINSIM_SIMD_CLONES
+std::size_t scan_row(const float* __restrict x, const float* __restrict y,
+                     const float* __restrict z, int first, int count, float qx, float qy, float qz,
+                     float r2, float* __restrict row_d2, int* __restrict index,
+                     float* __restrict sqr_distance) {
+  for (int c = 0; c < count; ++c) {
+    const float dx = qx - x[first + c], dy = qy - y[first + c], dz = qz - z[first + c];
+    row_d2[c] = dx * dx + dy * dy + dz * dz;
+  }
+  std::size_t n = 0;
+  for (int c = 0; c < count; ++c) {
+    index[n] = first + c;
+    sqr_distance[n] = row_d2[c];
+    n += row_d2[c] < r2;
+  }
+  return n;
+}
+
+KINSIM_SIMD_CLONES
+void gather(const float* __restrict from, const int* __restrict index, std::size_t count,
+            float* __restrict to) {
+  for (std::size_t k = 0; k < count; ++k) to[k] = from[index[k]];
+}
+
+/// Stable: equal distances keep their order.
+void insertion_sort(float* sqr_distance, int* index, std::size_t n) {
+  for (std::size_t k = 1; k < n; ++k) {
+    const float d = sqr_distance[k];
+    const int i = index[k];
+    std::size_t j = k;
+    for (; j > 0 && sqr_distance[j - 1] > d; --j) {
+      sqr_distance[j] = sqr_distance[j - 1];
+      index[j] = index[j - 1];
+    }
+    sqr_distance[j] = d;
+    index[j] = i;
+  }
+}
+
+}  // namespace
+
+NeighbourhoodFinder::NeighbourhoodFinder(const DescriptorInput& in)
+    : in_(in), organized_(dynamic_cast<const OrganizedWindowSearch*>(&in.search)) {
+  const std::size_t n = in.points.size();
+  for (std::vector<float>* a : {&x_, &y_, &z_, &nx_, &ny_, &nz_}) *a = huge_page_vector<float>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x_[i] = in.points[i].x(), y_[i] = in.points[i].y(), z_[i] = in.points[i].z();
+    nx_[i] = in.normals[i].x(), ny_[i] = in.normals[i].y(), nz_[i] = in.normals[i].z();
+  }
+}
+
+void NeighbourhoodFinder::find(std::size_t i, float radius, Neighbourhood& out,
+                               bool geometry) const {
+  if (organized_ && organized_->cloud().points.size() == in_.points.size()) {
+    const PixelWindow win = organized_->window(i, radius);
+    const int width = organized_->cloud().width;
+    const int cols = win.u1 - win.u0 + 1, rows = win.v1 - win.v0 + 1;
+    const std::size_t capacity = std::size_t(std::max(0, cols)) * std::size_t(std::max(0, rows));
+    /// A row writes at most its own pixel count of slots past those already kept.
+    out.index.resize(capacity);
+    out.sqr_distance.resize(capacity);
+    thread_local std::vector<float> row_d2;
+    row_d2.resize(std::size_t(std::max(0, cols)));
+    const float r2 = squared_radius(radius);
+    std::size_t n = 0;
+    for (int v = win.v0; v <= win.v1; ++v)
+      n += scan_row(x_.data(), y_.data(), z_.data(), v * width + win.u0, cols, x_[i], y_[i], z_[i],
+                    r2, row_d2.data(), out.index.data() + n, out.sqr_distance.data() + n);
+    out.index.resize(n);
+    out.sqr_distance.resize(n);
+    out.pcl_order = false;
+  } else {
+    in_.search.radius_search(i, radius, out.index, out.sqr_distance);
+    out.pcl_order = true;
+  }
+  if (!geometry) return;
+  const std::size_t n = out.size();
+  for (std::vector<float>* a : {&out.x, &out.y, &out.z, &out.nx, &out.ny, &out.nz}) a->resize(n);
+  gather(x_.data(), out.index.data(), n, out.x.data());
+  gather(y_.data(), out.index.data(), n, out.y.data());
+  gather(z_.data(), out.index.data(), n, out.z.data());
+  gather(nx_.data(), out.index.data(), n, out.nx.data());
+  gather(ny_.data(), out.index.data(), n, out.ny.data());
+  gather(nz_.data(), out.index.data(), n, out.nz.data());
+}
+
+void NeighbourhoodFinder::sort_pcl_order(Neighbourhood& nb) {
+  if (nb.pcl_order) return;
+  nb.pcl_order = true;
+  const std::size_t n = nb.size();
+  /// The scan found the points in increasing index order, and the sorts below are stable, so
+  /// equal distances stay ordered by index.
+  if (n <= 32) return insertion_sort(nb.sqr_distance.data(), nb.index.data(), n);
+  float largest = 0.0f;
+  for (std::size_t k = 0; k < n; ++k) largest = std::max(largest, nb.sqr_distance[k]);
+  if (!(largest > 0.0f)) return;  /// all at distance 0: index order is PCL's
+  /// A stable counting sort on distance buckets (a monotone function of the distance, so the
+  /// buckets come out in order), a few buckets per point, then an insertion sort that only
+  /// moves points within their bucket: linear time for the distances of a surface patch.
+  thread_local std::vector<std::uint32_t> start;
+  thread_local std::vector<int> index;
+  thread_local std::vector<float> sqr_distance;
+  thread_local std::vector<std::uint32_t> bucket;
+  const std::uint32_t buckets = std::uint32_t(4 * n);
+  const float scale = float(buckets) / largest;
+  start.assign(buckets + 1, 0);
+  bucket.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    bucket[k] = std::min(buckets - 1, std::uint32_t(nb.sqr_distance[k] * scale));
+    ++start[bucket[k] + 1];
+  }
+  for (std::uint32_t b = 0; b < buckets; ++b) start[b + 1] += start[b];
+  index.resize(n);
+  sqr_distance.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t to = start[bucket[k]]++;
+    index[to] = nb.index[k];
+    sqr_distance[to] = nb.sqr_distance[k];
+  }
+  insertion_sort(sqr_distance.data(), index.data(), n);
+  nb.index.swap(index);
+  nb.sqr_distance.swap(sqr_distance);
+}
+
+}  // namespace kinsim::core::detail
