@@ -72,11 +72,11 @@ class RepeatedSums {
     if (exponent <= 23 || exponent >= 254) return single();
     const float top = from_bits((exponent + 1) << 23);
     const float grid = from_bits((exponent - 23) << 23);
+    /// An increment that rounds away entirely never moves the sum again.
+    if (next == acc) return runs_.push_back(Run{c + 1, UINT64_MAX, acc, 0.0f});
     const float step = next - acc;  /// exact: both lie in one binade when next < top
     const float q = incr_ / grid;   /// exact: a power-of-two scaling
     if (!(next < top) || q - std::floor(q) == 0.5f) return single();
-    /// An increment below half the grid no longer moves the sum.
-    if (step == 0.0f) return runs_.push_back(Run{c + 1, UINT64_MAX, acc, 0.0f});
     /// The steps whose result stays below top; at least 1 since next < top.
     const double room = (double(top) - double(acc)) / double(step);
     const std::uint64_t steps = std::uint64_t(std::ceil(room)) - 1;
