@@ -45,9 +45,11 @@ void point_spfh(const Eigen::Vector3f& p, const Eigen::Vector3f& np,
   const detail::PairTargets targets = nb.targets();
   detail::pair_bin_codes(kHistogram, source, targets, k, /*source_first_in_pcl=*/true,
                          codes.data());
-  /// A code's three bytes index the 33 bins; special codes count into entry 33.
+  /// A code's three bytes index the 33 bins; special codes count into entry 33. Four count
+  /// tables, taken in turn, so runs of pairs in the same bins (a plane) do not wait on each
+  /// other's increments.
   constexpr std::int32_t kSpecialBins = kSignature | kSignature << 8 | kSignature << 16;
-  std::array<std::uint32_t, kSignature + 1> counts{};
+  std::array<std::array<std::uint32_t, kSignature + 1>, 4> counts{};
   std::size_t m = 0;
   for (std::size_t j = 0; j < k; ++j) {
     const std::int32_t code = codes[j];
@@ -55,10 +57,11 @@ void point_spfh(const Eigen::Vector3f& p, const Eigen::Vector3f& np,
     special[m] = std::uint32_t(j);
     m += is_special;
     const std::int32_t c = is_special ? kSpecialBins : code;
-    ++counts[c & 255], ++counts[(c >> 8) & 255], ++counts[c >> 16];
+    std::uint32_t* table = counts[j & 3].data();
+    ++table[c & 255], ++table[(c >> 8) & 255], ++table[c >> 16];
   }
   if (m > 0) {
-    detail::settle_special_codes(kHistogram, source, targets, special.data(), m, codes.data());
+    detail::settle_special_codes(kHistogram, source, targets, k, special.data(), m, codes.data());
     for (std::size_t s = 0; s < m; ++s) {
       const std::size_t j = special[s];
       std::int32_t c = codes[j];
@@ -68,11 +71,12 @@ void point_spfh(const Eigen::Vector3f& p, const Eigen::Vector3f& np,
                                     {nb.nx[j], nb.ny[j], nb.nz[j]}, kBins, bins)
                 ? detail::plain_code(kHistogram, bins)
                 : detail::kNoFeature;
-      if (c >= 0) ++counts[c & 255], ++counts[(c >> 8) & 255], ++counts[c >> 16];
+      if (c >= 0) ++counts[0][c & 255], ++counts[0][(c >> 8) & 255], ++counts[0][c >> 16];
     }
   }
   sums.reset(100.0f / static_cast<float>(k - 1));
-  for (int b = 0; b < kSignature; ++b) h[b] = sums(counts[b]);
+  for (int b = 0; b < kSignature; ++b)
+    h[b] = sums(std::uint64_t(counts[0][b]) + counts[1][b] + counts[2][b] + counts[3][b]);
 }
 
 /// PCL's weightPointSPFHSignature over neighbours in PCL's order: float products and float
@@ -129,7 +133,7 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
       detail::Neighbourhood nb;
       for (std::size_t k = b; k < e; ++k) {
         if (!in.points[indices[k]].allFinite()) continue;
-        finder.find(std::size_t(indices[k]), radius, nb, /*geometry=*/false);
+        finder.find(std::size_t(indices[k]), radius, nb);
         for (const int q : nb.index) needed[q].store(true, std::memory_order_relaxed);
       }
     });
@@ -146,7 +150,8 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
     detail::RepeatedSums sums;
     for (std::size_t r = b; r < e; ++r) {
       const std::size_t p = std::size_t(rows[r]);
-      finder.find(p, radius, nb, /*geometry=*/true);
+      finder.find(p, radius, nb);
+      finder.gather_geometry(nb);
       point_spfh(in.points[p], in.normals[p], nb, codes, special, sums, &spfh[r * kSignature]);
     }
   });
@@ -157,7 +162,7 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
     std::vector<int> nb_rows;
     for (std::size_t k = b; k < e; ++k) {
       const int q = indices[k];
-      if (in.points[q].allFinite()) finder.find(std::size_t(q), radius, nb, /*geometry=*/false);
+      if (in.points[q].allFinite()) finder.find(std::size_t(q), radius, nb);
       if (!in.points[q].allFinite() || nb.size() == 0) {
         out[k].fill(std::numeric_limits<float>::quiet_NaN());
         continue;

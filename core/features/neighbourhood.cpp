@@ -70,8 +70,7 @@ NeighbourhoodFinder::NeighbourhoodFinder(const DescriptorInput& in)
   }
 }
 
-void NeighbourhoodFinder::find(std::size_t i, float radius, Neighbourhood& out,
-                               bool geometry) const {
+void NeighbourhoodFinder::find(std::size_t i, float radius, Neighbourhood& out) const {
   if (organized_ && organized_->cloud().points.size() == in_.points.size()) {
     const PixelWindow win = organized_->window(i, radius);
     const int width = organized_->cloud().width;
@@ -94,7 +93,9 @@ void NeighbourhoodFinder::find(std::size_t i, float radius, Neighbourhood& out,
     in_.search.radius_search(i, radius, out.index, out.sqr_distance);
     out.pcl_order = true;
   }
-  if (!geometry) return;
+}
+
+void NeighbourhoodFinder::gather_geometry(Neighbourhood& out) const {
   const std::size_t n = out.size();
   for (std::vector<float>* a : {&out.x, &out.y, &out.z, &out.nx, &out.ny, &out.nz}) a->resize(n);
   gather(x_.data(), out.index.data(), n, out.x.data());

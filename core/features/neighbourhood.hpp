@@ -21,7 +21,7 @@ namespace detail {
 struct Neighbourhood {
   std::vector<int> index;
   std::vector<float> sqr_distance;
-  std::vector<float> x, y, z, nx, ny, nz;  ///< filled when asked for geometry
+  std::vector<float> x, y, z, nx, ny, nz;  ///< filled by gather_geometry
   bool pcl_order = false;                  ///< index and sqr_distance are in PCL's order
   std::size_t size() const { return index.size(); }
   PairTargets targets() const {
@@ -34,20 +34,17 @@ class NeighbourhoodFinder {
  public:
   explicit NeighbourhoodFinder(const DescriptorInput& in);
 
-  /// Every valid point within `radius` of the valid point `i`, the point itself included.
-  /// The order is fixed for a given query (row-major on organized clouds, the search's own
-  /// otherwise), so everything computed from it is deterministic.
-  void find(std::size_t i, float radius, Neighbourhood& out, bool geometry) const;
+  /// Every valid point within `radius` of the valid point `i`, the point itself included:
+  /// index and sqr_distance. The order is fixed for a given query (row-major on organized
+  /// clouds, the search's own otherwise), so everything computed from it is deterministic.
+  void find(std::size_t i, float radius, Neighbourhood& out) const;
 
-  /// Reorders index and sqr_distance (not the geometry) into the order PCL's radius search
-  /// returns: squared distance, ties by index. Expects a neighbourhood from find().
+  /// Fills the neighbours' points and normals, in the order of nb.index.
+  void gather_geometry(Neighbourhood& nb) const;
+
+  /// Reorders index and sqr_distance into the order PCL's radius search returns: squared
+  /// distance, ties by index. Expects a neighbourhood from find(), without geometry.
   static void sort_pcl_order(Neighbourhood& nb);
-
-  /// True when `a` comes after `b` in PCL's order (the sort above).
-  static bool after(const Neighbourhood& nb, std::size_t a, std::size_t b) {
-    const float da = nb.sqr_distance[a], db = nb.sqr_distance[b];
-    return da > db || (da == db && nb.index[a] > nb.index[b]);
-  }
 
  private:
   const DescriptorInput& in_;

@@ -153,8 +153,8 @@ void pair_bin_codes(PairHistogram histogram, const PairSource& source, const Pai
 }
 
 void settle_special_codes(PairHistogram histogram, const PairSource& source,
-                          const PairTargets& targets, const std::uint32_t* which, std::size_t count,
-                          std::int32_t* codes) {
+                          const PairTargets& targets, std::size_t target_count,
+                          const std::uint32_t* which, std::size_t count, std::int32_t* codes) {
   thread_local std::vector<std::uint32_t> undecided;
   thread_local std::vector<float> buffer;
   thread_local std::vector<std::int32_t> second;
@@ -165,23 +165,32 @@ void settle_special_codes(PairHistogram histogram, const PairSource& source,
     m += (std::uint32_t(codes[which[k]]) >> 24) == 1;  /// kUndecided set
   }
   if (m == 0) return;
+  const auto second_frame = [&](const PairTargets& t, std::size_t n) {
+    second.resize(n);
+    if (histogram == PairHistogram::kPfh)
+      bin_codes_clone<PairHistogram::kPfh, SourceChoice::kSecond>(source, t, n, second.data());
+    else
+      bin_codes_clone<PairHistogram::kFpfh, SourceChoice::kSecond>(source, t, n, second.data());
+  };
+  const auto settle = [&](std::size_t k, std::int32_t other) {
+    std::int32_t& code = codes[undecided[k]];
+    const std::int32_t first = code == kUndecidedNoFeature ? kNoFeature : code & ~kUndecided;
+    code = first == other ? first : kNeedsExactPath;
+  };
+  /// Many uncertain pairs (a planar patch): the second frame of every target costs less than
+  /// gathering them.
+  if (4 * m > target_count) {
+    second_frame(targets, target_count);
+    for (std::size_t k = 0; k < m; ++k) settle(k, second[undecided[k]]);
+    return;
+  }
   buffer.resize(6 * m);
-  second.resize(m);
   const float* from[6] = {targets.x, targets.y, targets.z, targets.nx, targets.ny, targets.nz};
   for (int a = 0; a < 6; ++a)
     for (std::size_t k = 0; k < m; ++k) buffer[a * m + k] = from[a][undecided[k]];
-  const PairTargets gathered{&buffer[0],     &buffer[m],     &buffer[2 * m],
-                             &buffer[3 * m], &buffer[4 * m], &buffer[5 * m]};
-  if (histogram == PairHistogram::kPfh)
-    bin_codes_clone<PairHistogram::kPfh, SourceChoice::kSecond>(source, gathered, m, second.data());
-  else
-    bin_codes_clone<PairHistogram::kFpfh, SourceChoice::kSecond>(source, gathered, m,
-                                                                 second.data());
-  for (std::size_t k = 0; k < m; ++k) {
-    std::int32_t& code = codes[undecided[k]];
-    const std::int32_t first = code == kUndecidedNoFeature ? kNoFeature : code & ~kUndecided;
-    code = first == second[k] ? first : kNeedsExactPath;
-  }
+  second_frame(
+      {&buffer[0], &buffer[m], &buffer[2 * m], &buffer[3 * m], &buffer[4 * m], &buffer[5 * m]}, m);
+  for (std::size_t k = 0; k < m; ++k) settle(k, second[k]);
 }
 
 bool exact_pair_bins(const Eigen::Vector3f& p1, const Eigen::Vector3f& n1,

@@ -58,13 +58,13 @@ inline bool is_special(std::int32_t code) {
 void pair_bin_codes(PairHistogram histogram, const PairSource& source, const PairTargets& targets,
                     std::size_t count, bool source_first_in_pcl, std::int32_t* codes);
 
-/// Turns the special codes codes[which[k]], k < count, from pair_bin_codes into plain codes,
-/// kNoFeature or kNeedsExactPath. A pair whose frame PCL might choose either way has PCL's bins
-/// when both frames give the same: the common case of a near-planar pair, whose features are
-/// near 0 either way.
+/// Turns the special codes codes[which[k]], k < count, from pair_bin_codes over the
+/// `target_count` targets into plain codes, kNoFeature or kNeedsExactPath. A pair whose frame
+/// PCL might choose either way has PCL's bins when both frames give the same: the common case
+/// of a near-planar pair, whose features are near 0 either way.
 void settle_special_codes(PairHistogram histogram, const PairSource& source,
-                          const PairTargets& targets, const std::uint32_t* which, std::size_t count,
-                          std::int32_t* codes);
+                          const PairTargets& targets, std::size_t target_count,
+                          const std::uint32_t* which, std::size_t count, std::int32_t* codes);
 
 /// The scalar path: pair_features and PCL's bin formulas; false when the pair has no feature.
 bool exact_pair_bins(const Eigen::Vector3f& p1, const Eigen::Vector3f& n1,

@@ -3,10 +3,10 @@
 /// to bin b1 + 5·b2 + 25·b3. Pairs that yield no feature still count in that increment.
 ///
 /// Every pair adds the same float, so a bin is a function of its pair count alone
-/// (repeated_sum.hpp) and the pairs may be visited in any order: here in the window order of
-/// the neighbourhood, each point against all before it through the vectorized pair kernel.
-/// The pair features are symmetric in the two points except when PCL's two acos values tie;
-/// those pairs take the exact path with PCL's roles (the point later in PCL's order first).
+/// (repeated_sum.hpp), counted here through the vectorized pair kernel, each point against all
+/// before it. The neighbourhood is first put in PCL's order, which makes each point the first
+/// of its pairs as PCL calls computePairFeatures: when PCL's two acos values tie, that point's
+/// frame is PCL's.
 
 #include <array>
 #include <cstdint>
@@ -41,7 +41,7 @@ void count_pairs_of(const detail::Neighbourhood& nb, std::size_t i,
                     PairCounts& counts) {
   const detail::PairSource source = nb.source(i);
   const detail::PairTargets targets = nb.targets();
-  detail::pair_bin_codes(kHistogram, source, targets, i, /*source_first_in_pcl=*/false,
+  detail::pair_bin_codes(kHistogram, source, targets, i, /*source_first_in_pcl=*/true,
                          codes.data());
   std::size_t m = 0;
   for (std::size_t j = 0; j < i; ++j) {
@@ -52,17 +52,14 @@ void count_pairs_of(const detail::Neighbourhood& nb, std::size_t i,
     ++counts.table[j & 3][is_special ? kBins : c];
   }
   if (m == 0) return;
-  detail::settle_special_codes(kHistogram, source, targets, special.data(), m, codes.data());
+  detail::settle_special_codes(kHistogram, source, targets, i, special.data(), m, codes.data());
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t j = special[k];
     std::int32_t c = codes[j];
     if (c == detail::kNeedsExactPath) {
-      /// PCL pairs the point later in its order (the outer loop) with the earlier one.
-      const bool i_first = detail::NeighbourhoodFinder::after(nb, i, j);
-      const std::size_t a = i_first ? i : j, b = i_first ? j : i;
       int bins[3];
-      c = detail::exact_pair_bins({nb.x[a], nb.y[a], nb.z[a]}, {nb.nx[a], nb.ny[a], nb.nz[a]},
-                                  {nb.x[b], nb.y[b], nb.z[b]}, {nb.nx[b], nb.ny[b], nb.nz[b]},
+      c = detail::exact_pair_bins({nb.x[i], nb.y[i], nb.z[i]}, {nb.nx[i], nb.ny[i], nb.nz[i]},
+                                  {nb.x[j], nb.y[j], nb.z[j]}, {nb.nx[j], nb.ny[j], nb.nz[j]},
                                   detail::subdivisions(kHistogram), bins)
               ? detail::plain_code(kHistogram, bins)
               : detail::kNoFeature;
@@ -98,11 +95,13 @@ std::vector<PfhSignature> compute_pfh(const DescriptorInput& in, const std::vect
     std::vector<std::uint32_t> special;
     for (std::size_t k = b; k < e; ++k) {
       const int q = indices[k];
-      if (in.points[q].allFinite()) finder.find(std::size_t(q), radius, nb, /*geometry=*/true);
+      if (in.points[q].allFinite()) finder.find(std::size_t(q), radius, nb);
       if (!in.points[q].allFinite() || nb.size() == 0) {
         out[k].fill(std::numeric_limits<float>::quiet_NaN());
         continue;
       }
+      detail::NeighbourhoodFinder::sort_pcl_order(nb);
+      finder.gather_geometry(nb);
       point_pfh(nb, codes, special, out[k]);
     }
   });

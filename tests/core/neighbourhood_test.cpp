@@ -36,7 +36,8 @@ TEST(NeighbourhoodFinder, WindowScanEqualsRadiusSearch) {
     if (!cloud.valid(i)) continue;
     for (const float r : {0.01f, 0.03f}) {
       search.radius_search(i, r, indices, d2);
-      finder.find(i, r, nb, /*geometry=*/true);
+      finder.find(i, r, nb);
+      finder.gather_geometry(nb);
       ASSERT_EQ(nb.size(), indices.size());
       EXPECT_FALSE(nb.pcl_order);
       for (std::size_t k = 0; k < nb.size(); ++k) {
@@ -50,8 +51,6 @@ TEST(NeighbourhoodFinder, WindowScanEqualsRadiusSearch) {
       detail::NeighbourhoodFinder::sort_pcl_order(nb);
       EXPECT_EQ(nb.index, indices) << i;
       EXPECT_TRUE(same_bits(nb.sqr_distance, d2)) << i;
-      for (std::size_t k = 1; k < nb.size(); ++k)
-        EXPECT_TRUE(detail::NeighbourhoodFinder::after(nb, k, k - 1));
       ++checked;
     }
   }
@@ -66,7 +65,7 @@ TEST(NeighbourhoodFinder, OtherSearchesAreAskedDirectly) {
   const DescriptorInput in{points, normals, search};
   const detail::NeighbourhoodFinder finder(in);
   detail::Neighbourhood nb;
-  finder.find(0, 0.05f, nb, /*geometry=*/false);
+  finder.find(0, 0.05f, nb);
   std::vector<int> indices;
   std::vector<float> d2;
   search.radius_search(0, 0.05f, indices, d2);

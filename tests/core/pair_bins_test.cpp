@@ -56,8 +56,8 @@ void expect_kernel_equals_scalar_path(const Cloud& cloud, const char* what,
         special.clear();
         for (std::size_t j = 0; j < cloud.size(); ++j)
           if (is_special(codes[j])) special.push_back(std::uint32_t(j));
-        settle_special_codes(h, cloud.source(i), cloud.targets(), special.data(), special.size(),
-                             codes.data());
+        settle_special_codes(h, cloud.source(i), cloud.targets(), cloud.size(), special.data(),
+                             special.size(), codes.data());
         pairs += cloud.size();
         special_pairs += special.size();
         for (std::size_t j = 0; j < cloud.size(); ++j) {
