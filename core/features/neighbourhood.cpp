@@ -1,12 +1,19 @@
-/// The window scan works on one image row at a time: squared distances of the row's pixels
-/// into a buffer (a loop the compiler vectorizes), then the pixels strictly inside r² kept.
-/// Distances are formed as squared_distance forms them, so the kept set and the distances are
+/// The window scan works on one image row at a time: squared distances of the row's pixels,
+/// then the pixels strictly inside r² kept. With AVX-512, 16 pixels at a time, kept by
+/// compressing the lanes that pass; otherwise a distance loop the compiler vectorizes and a
+/// branch-free append. Distances are formed as squared_distance forms them (core compiles
+/// without contraction into fused multiply-adds), so the kept set and the distances are
 /// radius_search's to the bit.
 
 #include "core/features/neighbourhood.hpp"
 
 #include <algorithm>
 #include <cstdint>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define KINSIM_SCAN_AVX512 1
+#endif
 
 #include "common/huge_pages.hpp"
 #include "common/simd.hpp"
@@ -35,6 +42,49 @@ std::size_t scan_row(const float* __restrict x, const float* __restrict y,
     n += row_d2[c] < r2;
   }
   return n;
+}
+
+/// Rows written this many slots past the kept pixels (the compressed vector stores).
+constexpr std::size_t kScanSlack = 16;
+
+#ifdef KINSIM_SCAN_AVX512
+__attribute__((target("avx512f"))) std::size_t scan_row_avx512(
+    const float* __restrict x, const float* __restrict y, const float* __restrict z, int first,
+    int count, float qx, float qy, float qz, float r2, float*, int* __restrict index,
+    float* __restrict sqr_distance) {
+  const __m512 px = _mm512_set1_ps(qx), py = _mm512_set1_ps(qy), pz = _mm512_set1_ps(qz);
+  const __m512 limit = _mm512_set1_ps(r2);
+  __m512i pixel =
+      _mm512_add_epi32(_mm512_set1_epi32(first),
+                       _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+  std::size_t n = 0;
+  for (int c = 0; c < count; c += 16) {
+    /// Masked loads past the row's end neither read nor fault.
+    const __mmask16 lanes =
+        count - c >= 16 ? __mmask16(0xffff) : __mmask16((1u << (count - c)) - 1);
+    const __m512 dx = _mm512_sub_ps(px, _mm512_maskz_loadu_ps(lanes, x + first + c));
+    const __m512 dy = _mm512_sub_ps(py, _mm512_maskz_loadu_ps(lanes, y + first + c));
+    const __m512 dz = _mm512_sub_ps(pz, _mm512_maskz_loadu_ps(lanes, z + first + c));
+    const __m512 d2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)),
+                                    _mm512_mul_ps(dz, dz));
+    const __mmask16 keep = _mm512_mask_cmp_ps_mask(lanes, d2, limit, _CMP_LT_OQ);
+    _mm512_storeu_ps(sqr_distance + n, _mm512_maskz_compress_ps(keep, d2));
+    _mm512_storeu_si512(index + n, _mm512_maskz_compress_epi32(keep, pixel));
+    n += std::size_t(__builtin_popcount(keep));
+    pixel = _mm512_add_epi32(pixel, _mm512_set1_epi32(16));
+  }
+  return n;
+}
+#endif
+
+using ScanRow = std::size_t (*)(const float*, const float*, const float*, int, int, float, float,
+                                float, float, float*, int*, float*);
+
+ScanRow pick_scan_row() {
+#ifdef KINSIM_SCAN_AVX512
+  if (__builtin_cpu_supports("avx512f")) return scan_row_avx512;
+#endif
+  return scan_row;
 }
 
 KINSIM_SIMD_CLONES
@@ -76,18 +126,23 @@ void NeighbourhoodFinder::find(std::size_t i, float radius, Neighbourhood& out) 
     const int width = organized_->cloud().width;
     const int cols = win.u1 - win.u0 + 1, rows = win.v1 - win.v0 + 1;
     const std::size_t capacity = std::size_t(std::max(0, cols)) * std::size_t(std::max(0, rows));
-    /// A row writes at most its own pixel count of slots past those already kept.
-    out.index.resize(capacity);
-    out.sqr_distance.resize(capacity);
-    thread_local std::vector<float> row_d2;
-    row_d2.resize(std::size_t(std::max(0, cols)));
+    /// A row writes at most its own pixel count (and the slack) past the pixels kept so far;
+    /// scratch buffers only grow, so a query costs no clearing.
+    thread_local std::vector<int> index;
+    thread_local std::vector<float> sqr_distance, row_d2;
+    if (index.size() < capacity + kScanSlack) {
+      index.resize(capacity + kScanSlack);
+      sqr_distance.resize(capacity + kScanSlack);
+    }
+    if (row_d2.size() < std::size_t(std::max(0, cols))) row_d2.resize(std::size_t(cols));
+    static const ScanRow scan = pick_scan_row();
     const float r2 = squared_radius(radius);
     std::size_t n = 0;
     for (int v = win.v0; v <= win.v1; ++v)
-      n += scan_row(x_.data(), y_.data(), z_.data(), v * width + win.u0, cols, x_[i], y_[i], z_[i],
-                    r2, row_d2.data(), out.index.data() + n, out.sqr_distance.data() + n);
-    out.index.resize(n);
-    out.sqr_distance.resize(n);
+      n += scan(x_.data(), y_.data(), z_.data(), v * width + win.u0, cols, x_[i], y_[i], z_[i], r2,
+                row_d2.data(), index.data() + n, sqr_distance.data() + n);
+    out.index.assign(index.begin(), index.begin() + std::ptrdiff_t(n));
+    out.sqr_distance.assign(sqr_distance.begin(), sqr_distance.begin() + std::ptrdiff_t(n));
     out.pcl_order = false;
   } else {
     in_.search.radius_search(i, radius, out.index, out.sqr_distance);
