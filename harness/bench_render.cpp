@@ -65,6 +65,9 @@ void embree_tile_loop(RTCScene scene, const SensorModel& s, const Eigen::Isometr
 
 struct Timing {
   double ms = 0, embree_ms = 0, noise_ms = 0;
+  /// Process CPU time per frame (all threads): steadier than wall time on a shared machine.
+  double cpu_ms = 0, cpu_noise_ms = 0;
+  NoiseStageTimes stages;  ///< medians of each noise stage's wall time
 };
 
 /// The clean sensor (noise: none) beside Embree's bare loop, then the same scene with noise.
@@ -72,7 +75,8 @@ Timing time_strategy(const SceneSpec& spec, const NoiseConfig& noise, CastStrate
                      int threads, int frames) {
   SceneSpec clean = spec;
   clean.noise = NoiseConfig{};
-  std::vector<double> ours, bare, noisy;
+  std::vector<double> ours, bare, noisy, ours_cpu, noisy_cpu;
+  std::vector<double> lateral, shadow, window, per_pixel;
   std::vector<float> depth;
   Frame f;
   const int warmup = 3;
@@ -81,15 +85,16 @@ Timing time_strategy(const SceneSpec& spec, const NoiseConfig& noise, CastStrate
     for (int i = 0; i < warmup + frames; ++i) {
       const int index = i % spec.frames;
       Stopwatch sw;
+      CpuStopwatch cpu;
       renderer.render(index, f);
-      const double ms = sw.millis();
+      const double ms = sw.millis(), cpu_ms = cpu.millis();
       // The bare loop traces the scene exactly as committed for this frame.
       const double t = spec.frame_time(index);
       sw.restart();
       embree_tile_loop(static_cast<RTCScene>(renderer.caster().embree_scene()), spec.sensor,
                        renderer.world().camera_at(t), threads, depth);
       const double bare_ms = sw.millis();
-      if (i >= warmup) ours.push_back(ms), bare.push_back(bare_ms);
+      if (i >= warmup) ours.push_back(ms), bare.push_back(bare_ms), ours_cpu.push_back(cpu_ms);
     }
   }
   SceneSpec with_noise = spec;
@@ -97,10 +102,18 @@ Timing time_strategy(const SceneSpec& spec, const NoiseConfig& noise, CastStrate
   SequenceRenderer noisy_renderer(with_noise, RenderOptions{threads, strategy});
   for (int i = 0; i < warmup + frames; ++i) {
     Stopwatch sw;
+    CpuStopwatch cpu;
     noisy_renderer.render(i % spec.frames, f);
-    if (i >= warmup) noisy.push_back(sw.millis());
+    const double ms = sw.millis(), cpu_ms = cpu.millis();
+    if (i < warmup) continue;
+    noisy.push_back(ms), noisy_cpu.push_back(cpu_ms);
+    const NoiseStageTimes& st = noisy_renderer.noise().last_stage_times();
+    lateral.push_back(st.lateral), shadow.push_back(st.shadow);
+    window.push_back(st.window), per_pixel.push_back(st.per_pixel);
   }
-  return {median(ours), median(bare), median(noisy)};
+  Timing t{median(ours), median(bare), median(noisy), median(ours_cpu), median(noisy_cpu), {}};
+  t.stages = {median(lateral), median(shadow), median(window), median(per_pixel)};
+  return t;
 }
 
 }  // namespace
@@ -110,8 +123,8 @@ nlohmann::json bench_render(const BenchOptions& o) {
   std::vector<std::string> sensors = o.sensor.empty()
                                          ? std::vector<std::string>{"kinect-vga", "kinect-qvga"}
                                          : std::vector<std::string>{o.sensor};
-  std::printf("%-12s %-10s %9s %9s %11s %11s %7s %9s\n", "sensor", "strategy", "ms/frame", "fps",
-              "embree ms", "embree fps", "ratio", "fps_noise");
+  std::printf("%-12s %-10s %9s %9s %11s %11s %7s %9s %8s %10s\n", "sensor", "strategy", "ms/frame",
+              "fps", "embree ms", "embree fps", "ratio", "fps_noise", "cpu ms", "cpu noise");
   for (const std::string& name : sensors) {
     SceneOptions scene_opts = o.scene;
     scene_opts.sensor = name;
@@ -123,15 +136,23 @@ nlohmann::json bench_render(const BenchOptions& o) {
     for (CastStrategy s : {CastStrategy::kInstanced, CastStrategy::kFlattened}) {
       const Timing t = time_strategy(spec, noise, s, o.threads, o.frames);
       const double fps = 1000.0 / t.ms, efps = 1000.0 / t.embree_ms, nfps = 1000.0 / t.noise_ms;
-      std::printf("%-12s %-10s %9.2f %9.1f %11.2f %11.1f %7.2f %9.1f\n", name.c_str(),
-                  cast_strategy_name(s), t.ms, fps, t.embree_ms, efps, fps / efps, nfps);
+      std::printf("%-12s %-10s %9.2f %9.1f %11.2f %11.1f %7.2f %9.1f %8.2f %10.2f\n", name.c_str(),
+                  cast_strategy_name(s), t.ms, fps, t.embree_ms, efps, fps / efps, nfps, t.cpu_ms,
+                  t.cpu_noise_ms);
+      const nlohmann::json stages = {{"lateral", t.stages.lateral},
+                                     {"shadow", t.stages.shadow},
+                                     {"window", t.stages.window},
+                                     {"per_pixel", t.stages.per_pixel}};
       per["strategies"][cast_strategy_name(s)] = {{"fps", fps},
                                                   {"ms_per_frame", t.ms},
                                                   {"embree_fps", efps},
                                                   {"embree_ms_per_frame", t.embree_ms},
                                                   {"ratio", fps / efps},
                                                   {"fps_noise", nfps},
-                                                  {"ms_per_frame_noise", t.noise_ms}};
+                                                  {"ms_per_frame_noise", t.noise_ms},
+                                                  {"cpu_ms_per_frame", t.cpu_ms},
+                                                  {"cpu_ms_per_frame_noise", t.cpu_noise_ms},
+                                                  {"noise_stages_ms", stages}};
       if (fps > best_fps) {
         best_fps = fps;
         per["fps"] = fps;
@@ -140,6 +161,9 @@ nlohmann::json bench_render(const BenchOptions& o) {
         per["ratio"] = fps / efps;
         per["fps_noise"] = nfps;
         per["ms_per_frame_noise"] = t.noise_ms;
+        per["cpu_ms_per_frame"] = t.cpu_ms;
+        per["cpu_ms_per_frame_noise"] = t.cpu_noise_ms;
+        per["noise_stages_ms"] = stages;
         per["strategy"] = cast_strategy_name(s);
       }
     }

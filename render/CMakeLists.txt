@@ -36,6 +36,10 @@ kinsim_render_part(cast cast/*.cpp noise/*.cpp sequence/*.cpp)
 # compiler vectorizes them. Results are unchanged: no operation is reordered or contracted.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(cast/caster.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+  # The noise stages' row loops run as AVX-512 / AVX2 / baseline clones (common/simd.hpp): no
+  # contraction, so every clone gives the same bits; no errno from sqrt, so it vectorizes.
+  set_source_files_properties(noise/pixel_stages.cpp PROPERTIES COMPILE_OPTIONS
+    "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")
 endif()
 
 set(objects)

@@ -71,6 +71,7 @@ class GaussianRow {
     if (pairs) y_ = radius_ * u2_.sin();
   }
   float x(int k) const { return x_[k]; }
+  const float* x_data() const { return x_.data(); }
   float y(int k) const { return y_[k]; }
 
  private:

@@ -42,10 +42,14 @@ class DisparityQuantizer {
   }
   float quantize(float z, const Levels& levels) const {
     if (!(z > 0)) return Frame::kInvalid;
-    const int n = noise_math::round_int(levels.lattice / z);
+    const int n = level_of(z, levels.lattice);
     if (n >= 0 && std::size_t(n) < levels.depth.size()) return levels.depth[std::size_t(n)];
     return depth_of_level(n, levels.fb);  // nearer than kNearest
   }
+
+  /// The disparity level (in 1/steps px) nearest to depth z > 0; an index into levels.depth
+  /// where it is below levels.depth.size() (`lattice`: levels.lattice).
+  static int level_of(float z, float lattice) { return noise_math::round_int(lattice / z); }
 
   /// Spacing of adjacent disparity levels at depth z (m), to first order: z^2 / (steps * fb).
   double step_at(double z, double fb) const { return z * z / (config_.steps_per_px * fb); }

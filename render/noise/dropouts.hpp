@@ -35,17 +35,26 @@ class Dropouts {
   /// Probability of no return at incidence theta (rad).
   double grazing_probability(double theta) const;
 
+  /// Whether grazing_lost() can be true at this cos theta: only within the ramp and beyond.
+  bool may_graze(float cos_theta) const { return cos_theta < grazing_from_; }
+  /// The cos theta below which may_graze() holds.
+  float grazing_from() const { return grazing_from_; }
+
   /// Whether the pixel's return is lost to grazing incidence (cos theta given).
   bool grazing_lost(float cos_theta, const CounterRng& rng, std::size_t pixel) const {
-    if (!(cos_theta < grazing_from_)) return false;  // the common case: no acos
+    if (!may_graze(cos_theta)) return false;  // the common case: no acos
     const double p = grazing_probability(std::acos(double(cos_theta)));
     return p >= 1.0 || rng.uniform(pixel, NoiseStream::kGrazing) < p;
   }
 
   /// Whether a reported depth falls outside the sensor's range.
   bool out_of_range(float z, const SensorModel& s) const {
-    return config_.range && !(z >= float(s.min_range) && z <= float(s.max_range));
+    return config_.range && outside(z, float(s.min_range), float(s.max_range));
   }
+  static bool outside(float z, float min_range, float max_range) {
+    return !(z >= min_range && z <= max_range);
+  }
+  bool range_test() const { return config_.range; }
 
  private:
   /// Whether enough of the window around valid pixel (u, v) is joined to it to match.

@@ -36,9 +36,11 @@ inline float asin_series(float x) {
 }
 
 /// asin(x) for x in [0, 1]; above 1/2 through asin x = pi/2 - 2 asin(sqrt((1 - x) / 2)).
+/// Both sides are computed and one is selected, so pixel loops that call it vectorize.
 inline float asin(float x) {
-  if (x <= 0.5f) return asin_series(x);
-  return 1.57079633f - 2.0f * asin_series(std::sqrt(0.5f * (1.0f - x)));
+  const float near_zero = asin_series(x);
+  const float near_one = 1.57079633f - 2.0f * asin_series(std::sqrt(0.5f * (1.0f - x)));
+  return x <= 0.5f ? near_zero : near_one;
 }
 
 }  // namespace kinsim::noise_math

@@ -21,6 +21,14 @@
 
 namespace kinsim {
 
+/// Wall time in ms of each part of one NoiseModel::apply, for `kinsim bench render`.
+struct NoiseStageTimes {
+  double lateral = 0;    ///< lateral jitter
+  double shadow = 0;     ///< projector shadow: facing test and occlusion rays
+  double window = 0;     ///< preparing the correlation window test
+  double per_pixel = 0;  ///< window test, axial noise, quantization, dropouts, points
+};
+
 class NoiseModel {
  public:
   explicit NoiseModel(NoiseConfig config);
@@ -32,6 +40,8 @@ class NoiseModel {
   void apply(Frame& frame, const Caster& caster, std::uint64_t seed) const;
 
   const NoiseConfig& config() const { return config_; }
+  /// Where the last apply() spent its time.
+  const NoiseStageTimes& last_stage_times() const { return times_; }
 
  private:
   void per_pixel_stages(Frame& frame, const MatchingScale& matching, const CounterRng& rng,
@@ -45,6 +55,7 @@ class NoiseModel {
   Dropouts dropouts_;
   mutable RayTable rays_;
   mutable DisparityQuantizer::Levels levels_;
+  mutable NoiseStageTimes times_;
 };
 
 }  // namespace kinsim

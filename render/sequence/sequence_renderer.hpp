@@ -29,6 +29,7 @@ class SequenceRenderer {
   const World& world() const { return world_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
   Caster& caster() { return *caster_; }
+  const NoiseModel& noise() const { return noise_; }
 
   /// Renders frame `index` (0-based). Output depends only on the scene, the seed and the
   /// index: frames can be rendered in any order, on any number of threads.
