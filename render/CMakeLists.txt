@@ -38,7 +38,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(cast/caster.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
   # The noise stages' row loops run as AVX-512 / AVX2 / baseline clones (common/simd.hpp): no
   # contraction, so every clone gives the same bits; no errno from sqrt, so it vectorizes.
-  set_source_files_properties(noise/pixel_stages.cpp PROPERTIES COMPILE_OPTIONS
+  # Only in files of row loops: with -fno-trapping-math GCC stops inlining Eigen's packet
+  # functions, which the Gaussian draws (counter_rng.hpp) need.
+  set_source_files_properties(noise/pixel_stages.cpp noise/lateral_resample_row.cpp PROPERTIES COMPILE_OPTIONS
     "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")
 endif()
 

@@ -72,6 +72,7 @@ class GaussianRow {
   }
   float x(int k) const { return x_[k]; }
   const float* x_data() const { return x_.data(); }
+  const float* y_data() const { return y_.data(); }
   float y(int k) const { return y_[k]; }
 
  private:

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "common/parallel.hpp"
-#include "render/noise/noise_math.hpp"
+#include "render/noise/lateral_resample_row.hpp"
 
 namespace kinsim {
 
@@ -48,31 +48,14 @@ void LateralJitter::resample(Frame& frame, const CounterRng& rng, int threads) c
   const float sigma = float(sigma_px(W));
   const float inv_fx = float(1 / s.fx), inv_fy = float(1 / s.fy);
   const float cx = float(s.cx), cy = float(s.cy);
-  const Eigen::Vector3f nan3 = Eigen::Vector3f::Constant(Frame::kInvalid);
   parallel_for(std::size_t(H), threads, [&](std::size_t v) {
     thread_local GaussianRow normal;
-    normal.fill(rng, v * std::size_t(W), W, NoiseStream::kLateral);
-    for (int u = 0; u < W; ++u) {
-      const std::size_t i = v * std::size_t(W) + std::size_t(u);
-      const float su = float(u) + sigma * normal.x(u), sv = float(v) + sigma * normal.y(u);
-      const int qu = std::clamp(noise_math::round_int(su), 0, W - 1);
-      const int qv = std::clamp(noise_math::round_int(sv), 0, H - 1);
-      const std::size_t q = std::size_t(qv) * std::size_t(W) + std::size_t(qu);
-      const float zq = frame.depth[q];
-      if (!std::isfinite(zq)) {
-        sampled_.depth[i] = Frame::kInvalid;
-        sampled_.points[i] = sampled_.normals[i] = nan3;
-        continue;
-      }
-      const Eigen::Vector3f& n = frame.normals[q];
-      const Eigen::Vector3f ray((su - cx) * inv_fx, (sv - cy) * inv_fy, 1.0f);
-      const float denom = n.dot(ray);  // < 0 where the plane faces the jittered ray
-      float z = n.dot(frame.points[q]) / denom;
-      if (!(denom < -1e-6f) || !(z > 0)) z = zq;  // the plane is edge-on: keep the pixel's depth
-      sampled_.depth[i] = z;
-      sampled_.points[i] = ray * z;
-      sampled_.normals[i] = n;
-    }
+    const std::size_t row = v * std::size_t(W);
+    normal.fill(rng, row, W, NoiseStream::kLateral);
+    lateral_resample_row(int(v), W, H, sigma, inv_fx, inv_fy, cx, cy, normal.x_data(),
+                         normal.y_data(), frame.depth.data(), frame.points.data()->data(),
+                         frame.normals.data()->data(), sampled_.depth.data() + row,
+                         sampled_.points[row].data(), sampled_.normals[row].data());
   });
 }
 
