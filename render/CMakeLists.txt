@@ -40,7 +40,8 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # contraction, so every clone gives the same bits; no errno from sqrt, so it vectorizes.
   # Only in files of row loops: with -fno-trapping-math GCC stops inlining Eigen's packet
   # functions, which the Gaussian draws (counter_rng.hpp) need.
-  set_source_files_properties(noise/pixel_stages.cpp noise/lateral_resample_row.cpp PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(noise/pixel_stages.cpp noise/lateral_resample_row.cpp
+    noise/counter_rng.cpp PROPERTIES COMPILE_OPTIONS
     "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")
 endif()
 

@@ -38,8 +38,12 @@ class CounterRng {
 
   /// 64 random bits for (pixel, stream).
   std::uint64_t bits(std::uint64_t pixel, NoiseStream stream) const {
-    return splitmix64(stream_key_[std::size_t(stream)] + pixel * 0x9E3779B97F4A7C15ull);
+    return splitmix64(stream_key(stream) + pixel * 0x9E3779B97F4A7C15ull);
   }
+
+  /// The key of a stream's sequence: bits(pixel, stream) is
+  /// splitmix64(stream_key(stream) + pixel * 0x9E3779B97F4A7C15).
+  std::uint64_t stream_key(NoiseStream stream) const { return stream_key_[std::size_t(stream)]; }
 
   /// Uniform in [0, 1).
   float uniform(std::uint64_t pixel, NoiseStream stream) const {
@@ -55,17 +59,19 @@ class CounterRng {
 /// Box-Muller on the run's uniforms through Eigen's SIMD log, sin and cos: several times faster
 /// than pixel by pixel. A pixel's values depend on its key and on its position in the run
 /// (SIMD body or scalar tail), so runs are always whole rows, as they are for any thread count.
+/// Box-Muller's uniforms of `count` consecutive pixels of one stream (key: stream_key()),
+/// from bits(first_pixel + k): u1[k] in (0, 1] from the top 24 bits, u2[k] = 2 pi times a
+/// uniform in [0, 1) from bits 8-31. A loop over whole rows that vectorizes (counter_rng.cpp).
+void box_muller_uniforms(std::uint64_t stream_key, std::uint64_t first_pixel, int count, float* u1,
+                         float* u2);
+
 class GaussianRow {
  public:
   /// `pairs` false: only x() is wanted, and y() is left stale.
   void fill(const CounterRng& rng, std::uint64_t first_pixel, int count, NoiseStream stream,
             bool pairs = true) {
     u1_.resize(count), u2_.resize(count);
-    for (int k = 0; k < count; ++k) {
-      const std::uint64_t b = rng.bits(first_pixel + std::uint64_t(k), stream);
-      u1_[k] = (float(b >> 40) + 1.0f) * 0x1p-24f;  // (0, 1]: log stays finite
-      u2_[k] = float((b >> 8) & 0xFFFFFF) * (0x1p-24f * 6.2831853f);
-    }
+    box_muller_uniforms(rng.stream_key(stream), first_pixel, count, u1_.data(), u2_.data());
     radius_ = (-2.0f * u1_.log()).sqrt();
     x_ = radius_ * u2_.cos();
     if (pairs) y_ = radius_ * u2_.sin();
