@@ -4,20 +4,13 @@
 #include <cmath>
 
 #include "common/parallel.hpp"
+#include "render/noise/window_links.hpp"
 
 namespace kinsim {
 
 namespace {
 
 constexpr double kDeg = M_PI / 180;
-
-/// Whether hit p lies on the tangent plane {x : n . x = offset} of another pixel's hit: the
-/// disparity between p and the plane along p's ray is fb * |n . p - offset| / (z_p * |offset|),
-/// compared here without a division (`tolerance` = jump_px / fb). Exact for planes.
-inline bool on_plane(const Eigen::Vector3f& n, float offset, const Eigen::Vector3f& p,
-                     float tolerance) {
-  return std::abs(n.dot(p) - offset) <= tolerance * std::abs(offset) * p.z();
-}
 
 }  // namespace
 
@@ -80,23 +73,22 @@ void Dropouts::prepare_window_test(const Frame& frame, const MatchingScale& matc
   down_.assign(bit_rows, 0);
   near_rough_.assign(bit_rows, 0);
   parallel_for(std::size_t(H), threads, [&](std::size_t v) {
+    thread_local std::vector<std::uint8_t> valid, right, down;
+    valid.resize(std::size_t(W)), right.resize(std::size_t(W)), down.resize(std::size_t(W));
     const std::size_t row = v * std::size_t(W);
-    // Whether neighbour c lies on pixel a's tangent plane (offset_a) and a on c's.
-    auto joined = [&](std::size_t a, float offset_a, std::size_t c) {
-      return P[c].z() > 0 && on_plane(N[a], offset_a, P[c], tolerance) &&
-             on_plane(N[c], N[c].dot(P[c]), P[a], tolerance);
-    };
+    const bool below = int(v) + 1 < H;
+    window_links_row(W, tolerance, P[row].data(), N[row].data(),
+                     below ? P[row + std::size_t(W)].data() : nullptr,
+                     below ? N[row + std::size_t(W)].data() : nullptr, valid.data(), right.data(),
+                     down.data());
     std::uint64_t* va = &valid_[v * std::size_t(words)];
     std::uint64_t* ri = &right_[v * std::size_t(words)];
     std::uint64_t* dn = &down_[v * std::size_t(words)];
     for (int u = 0; u < W; ++u) {
-      const std::size_t i = row + std::size_t(u);
-      if (!(P[i].z() > 0)) continue;
-      const std::uint64_t bit = std::uint64_t(1) << (u & 63);
-      const float offset = N[i].dot(P[i]);
-      va[u >> 6] |= bit;
-      if (u + 1 < W && joined(i, offset, i + 1)) ri[u >> 6] |= bit;
-      if (int(v) + 1 < H && joined(i, offset, i + std::size_t(W))) dn[u >> 6] |= bit;
+      const int k = u >> 6, b = u & 63;
+      va[k] |= std::uint64_t(valid[std::size_t(u)]) << b;
+      ri[k] |= std::uint64_t(right[std::size_t(u)]) << b;
+      dn[k] |= std::uint64_t(down[std::size_t(u)]) << b;
     }
   });
   // Rough pixels, widened by the radius along the row (window_failures_in_row widens them
