@@ -42,6 +42,15 @@ inline std::uint64_t bits_at(const std::uint64_t* row, int first, int count) {
   return b & ((std::uint64_t(1) << count) - 1);
 }
 
+/// Set bits of x. The x86-64 baseline has no popcnt instruction, and __builtin_popcountll is
+/// then a library call.
+inline int bit_count(std::uint64_t x) {
+  x = x - ((x >> 1) & 0x5555555555555555ull);
+  x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+  x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+  return int((x * 0x0101010101010101ull) >> 56);
+}
+
 /// Bit u of the result is bit u - 1 of `row` (one column to the right).
 inline std::uint64_t shifted_right(const std::uint64_t* row, int k) {
   return (row[k] << 1) | (k > 0 ? row[k - 1] >> 63 : 0);
@@ -158,6 +167,11 @@ bool Dropouts::window_matches(int u, int v) const {
     down[r] = r + 1 < rows ? bits_at(&down_[row], x0, cols) : 0;
     reached[r] = 0;
   }
+  // Only valid pixels can be joined: a window with too few of them fails without a search.
+  const double needed = config_.min_consistent * rows * cols;
+  int valid_count = 0;
+  for (int r = 0; r < rows; ++r) valid_count += bit_count(valid[r]);
+  if (valid_count < needed) return false;
   reached[v - y0] = std::uint64_t(1) << (u - x0);
   for (bool changed = true; changed;) {
     changed = false;
@@ -177,8 +191,8 @@ bool Dropouts::window_matches(int u, int v) const {
     }
   }
   int joined = 0;
-  for (int r = 0; r < rows; ++r) joined += __builtin_popcountll(reached[r]);
-  return joined >= config_.min_consistent * rows * cols;
+  for (int r = 0; r < rows; ++r) joined += bit_count(reached[r]);
+  return joined >= needed;
 }
 
 }  // namespace kinsim
