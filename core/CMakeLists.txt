@@ -17,5 +17,9 @@ target_link_libraries(kinsim_core PUBLIC kinsim::common Eigen3::Eigen
 target_compile_options(kinsim_core PRIVATE -ffp-contract=off)
 # The ball footprint's per-row square roots vectorize only without errno (never read here).
 set_source_files_properties(normals/ball_footprint.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# The batch eigen solver's loop vectorizes only when GCC may also compute the square roots and
+# quotients of the branch not taken (no FP traps: values and rounding are unchanged).
+set_source_files_properties(normals/smallest_eigenpairs.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 install(TARGETS kinsim_core EXPORT kinsimTargets)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/core FILES_MATCHING PATTERN "*.hpp")

@@ -3,7 +3,7 @@
 /// 1.13's pcl::eigen33 (common/impl/eigen.hpp) so the exact normals reproduce PCL's rounding:
 /// scale by the largest coefficient, solve the characteristic cubic with the trigonometric
 /// formula, then take the longest cross product of two rows of A − λ0·I as the eigenvector.
-/// The same template serves the fast method in double precision.
+/// The fast method solves the same closed form in a vectorized batch (smallest_eigenpairs.hpp).
 
 #include <algorithm>
 #include <cmath>

@@ -2,17 +2,23 @@
 /// with the windows IntegralImageNormalEstimation would use (features/impl/
 /// integral_image_normal.hpp): a depth-change mask, a chamfer distance to the nearest edge that
 /// caps the window, and a NaN border (BORDER_POLICY_IGNORE).
+///
+/// The image is cut into bands of a fixed number of rows, one task each. A band keeps only the
+/// integral-image rows its current output row's windows reach (a ring of smoothing size + 1
+/// rows, in cache), centred on the band's own mean, and solves each output row's covariances
+/// in one vectorized batch. The band height is a constant, so the sums, and hence every bit of
+/// the result, are the same for any thread count.
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
-#include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "common/parallel.hpp"
-#include "core/normals/eigen33.hpp"
+#include "core/normals/depth_edge_distance.hpp"
 #include "core/normals/normal_estimation.hpp"
+#include "core/normals/smallest_eigenpairs.hpp"
 
 namespace kinsim::core {
 
@@ -20,99 +26,137 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-/// Sums of the centred coordinates, their products (xx xy xz yy yz zz) and the finite count.
-/// Left uninitialised on purpose: the 25 MB table is written once in full, and zeroing it first
-/// cost a sixth of the run time.
+/// Output rows per band: enough to amortise the band's halo (the smoothing window's rows and
+/// the edge distance's ⌈size⌉ + 1 rows either side), small enough for a few bands per thread.
+constexpr int kBandRows = 32;
+
+/// Sums of the centred coordinates (x y z), their products (xx xy xz yy yz zz) and the finite
+/// count, over a rectangle of pixels.
 struct Moments {
-  double s[9];
-  double n;
+  double v[10];
 };
 
-/// Chamfer distance (pixels) from each pixel to the nearest depth edge or invalid neighbour,
-/// computed exactly as PCL does: same mask, same 1 / 1.4 weights, same two raster passes
-/// (including PCL's flat-array reads across row ends at the first and last columns).
-std::vector<float> edge_distance_map(const OrganizedCloud& cloud, float factor) {
-  const std::size_t w = cloud.width, h = cloud.height, size = cloud.size();
-  std::vector<unsigned char> mask(size, 255);
-  for (std::size_t ri = 0; ri + 1 < h; ++ri) {
-    for (std::size_t ci = 0; ci + 1 < w; ++ci) {
-      const std::size_t index = ri * w + ci;
-      const float depth = cloud.points[index].z();
-      const float depth_r = cloud.points[index + 1].z();
-      const float depth_d = cloud.points[index + w].z();
-      const float change = factor * (std::abs(depth) + 1.0f) * 2.0f;
-      if (std::fabs(depth - depth_r) > change || !std::isfinite(depth) || !std::isfinite(depth_r))
-        mask[index] = mask[index + 1] = 0;
-      if (std::fabs(depth - depth_d) > change || !std::isfinite(depth) || !std::isfinite(depth_d))
-        mask[index] = mask[index + w] = 0;
-    }
+/// A band's working set, kept by each thread between bands and frames.
+struct BandScratch {
+  std::vector<float> distance;  ///< edge distance, capped, of the band's rows
+  std::vector<Moments> ring;    ///< integral rows I(y), y − y0 modulo ring_rows
+  std::vector<double> xx, xy, xz, yy, yz, zz;
+  std::vector<int> column;  ///< the pixel of each batch entry
+  std::vector<float> nx, ny, nz, curvature;
+
+  void reserve(std::size_t w, std::size_t ring_rows) {
+    distance.resize(std::size_t(kBandRows) * w);
+    ring.resize(ring_rows * (w + 1));
+    for (auto* a : {&xx, &xy, &xz, &yy, &yz, &zz}) a->resize(w);
+    column.resize(w);
+    for (auto* a : {&nx, &ny, &nz, &curvature}) a->resize(w);
   }
-  std::vector<float> d(size);
-  for (std::size_t i = 0; i < size; ++i) d[i] = mask[i] == 0 ? 0.0f : float(w + h);
-  float* map = d.data();
-  for (std::size_t ri = 1; ri < h; ++ri) {
-    const float* prev = map + (ri - 1) * w;
-    float* cur = map + ri * w;
-    for (std::size_t ci = 1; ci < w; ++ci) {
-      const float m = std::min(std::min(prev[ci - 1] + 1.4f, prev[ci] + 1.0f),
-                               std::min(cur[ci - 1] + 1.0f, prev[ci + 1] + 1.4f));
-      if (m < cur[ci]) cur[ci] = m;
-    }
-  }
-  for (std::ptrdiff_t ri = std::ptrdiff_t(h) - 2; ri >= 0; --ri) {
-    const float* next = map + (ri + 1) * w;
-    float* cur = map + ri * w;
-    for (std::ptrdiff_t ci = std::ptrdiff_t(w) - 2; ci >= 0; --ci) {
-      const float m = std::min(std::min(next[ci - 1] + 1.4f, next[ci] + 1.0f),
-                               std::min(cur[ci + 1] + 1.0f, next[ci + 1] + 1.4f));
-      if (m < cur[ci]) cur[ci] = m;
-    }
-  }
-  return d;
+};
+
+/// Mean of the finite points of rows [r0, r1), the origin of a band's sums: centring keeps
+/// E[xxᵀ] − E[x]E[x]ᵀ well conditioned for distant surfaces.
+Eigen::Vector3d band_centre(const OrganizedCloud& cloud, int r0, int r1) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double count = 0;
+  const std::size_t end = std::size_t(r1) * cloud.width;
+  for (std::size_t i = std::size_t(r0) * cloud.width; i < end; ++i)
+    if (cloud.points[i].allFinite()) sum += cloud.points[i].cast<double>(), count += 1;
+  return count > 0 ? Eigen::Vector3d(sum / count) : sum;
 }
 
-/// Integral image of Moments, (h+1) x (w+1), I(r, c) = sum over rows < r, columns < c.
-/// Rows are summed by one task each, then columns by one task each: the additions happen in
-/// the same order for any thread count.
-const Moments* integral_moments(const OrganizedCloud& cloud, const Eigen::Vector3d& centre,
-                                int threads) {
-  const std::size_t w = cloud.width, h = cloud.height, stride = w + 1;
-  /// The calling thread keeps its table between frames: a fresh 25 MB allocation costs more in
-  /// page faults than filling it does.
-  thread_local std::unique_ptr<Moments[]> storage;
-  thread_local std::size_t capacity = 0;
-  if (capacity < (h + 1) * stride) {
-    storage.reset(new Moments[(h + 1) * stride]);
-    capacity = (h + 1) * stride;
-  }
-  Moments* table = storage.get();
-  const Moments zero{};
-  std::fill(table, table + stride, zero);
-  parallel_for(h, threads, [&](std::size_t r) {
-    Moments run{};
-    Moments* row = &table[(r + 1) * stride];
-    row[0] = zero;
-    for (std::size_t c = 0; c < w; ++c) {
-      const Eigen::Vector3f& p = cloud.points[r * w + c];
-      if (p.allFinite()) {
-        const double x = p.x() - centre.x(), y = p.y() - centre.y(), z = p.z() - centre.z();
-        const double v[9] = {x, y, z, x * x, x * y, x * z, y * y, y * z, z * z};
-        for (int k = 0; k < 9; ++k) run.s[k] += v[k];
-        run.n += 1;
-      }
-      row[c + 1] = run;
+/// I(y + 1) = I(y) + the running sums of row y; entry 0 of each integral row is zero.
+void add_integral_row(const OrganizedCloud& cloud, int y, const Eigen::Vector3d& centre,
+                      const Moments* above, Moments* row) {
+  const Eigen::Vector3f* p = cloud.points.data() + std::size_t(y) * cloud.width;
+  double run[10] = {};
+  row[0] = Moments{};
+  for (int c = 0; c < cloud.width; ++c) {
+    const bool finite = p[c].allFinite();
+    const double x = finite ? p[c].x() - centre.x() : 0.0;
+    const double yv = finite ? p[c].y() - centre.y() : 0.0;
+    const double z = finite ? p[c].z() - centre.z() : 0.0;
+    const double add[10] = {x,     yv,      z,      x * x, x * yv,
+                            x * z, yv * yv, yv * z, z * z, finite ? 1.0 : 0.0};
+    for (int k = 0; k < 10; ++k) {
+      run[k] += add[k];
+      row[c + 1].v[k] = above[c + 1].v[k] + run[k];
     }
-  });
-  parallel_for_chunks(stride, threads, 16, [&](std::size_t c0, std::size_t c1) {
-    for (std::size_t r = 1; r <= h; ++r)
-      for (std::size_t c = c0; c < c1; ++c) {
-        Moments& m = table[r * stride + c];
-        const Moments& up = table[(r - 1) * stride + c];
-        for (int k = 0; k < 9; ++k) m.s[k] += up.s[k];
-        m.n += up.n;
-      }
-  });
-  return table;
+  }
+}
+
+void fill_nan(NormalCloud& out, std::size_t begin, std::size_t end) {
+  std::fill(out.normals.begin() + std::ptrdiff_t(begin), out.normals.begin() + std::ptrdiff_t(end),
+            Eigen::Vector3f::Constant(kNaN));
+  std::fill(out.curvature.begin() + std::ptrdiff_t(begin),
+            out.curvature.begin() + std::ptrdiff_t(end), kNaN);
+}
+
+/// Normals of output rows [r0, r1) (all inside the border).
+void band_normals(const OrganizedCloud& cloud, const NormalOptions& options, int r0, int r1,
+                  NormalCloud& out) {
+  const int w = cloud.width;
+  const float size = options.normal_smoothing_size;
+  const int border = int(size), half_before = border / 2, half_after = border - border / 2;
+  const int ring_rows = border + 1;
+  thread_local BandScratch s;
+  s.reserve(std::size_t(w), std::size_t(ring_rows));
+
+  depth_edge_distance(cloud, options.max_depth_change_factor, size, r0, r1, s.distance.data());
+  const int y0 = r0 - half_before;
+  const Eigen::Vector3d centre = band_centre(cloud, y0, r1 - 1 + half_after);
+  const std::size_t stride = std::size_t(w) + 1;
+  auto integral = [&](int y) { return s.ring.data() + std::size_t((y - y0) % ring_rows) * stride; };
+  std::fill_n(integral(y0), stride, Moments{});
+  int built = y0;  ///< the last integral row in the ring
+  const Eigen::Vector3f viewpoint = cloud.viewpoint;
+
+  for (int ri = r0; ri < r1; ++ri) {
+    for (; built < ri + half_after; ++built)
+      add_integral_row(cloud, built, centre, integral(built), integral(built + 1));
+    const std::size_t row = std::size_t(ri) * w;
+    const float* distance = s.distance.data() + std::size_t(ri - r0) * w;
+    fill_nan(out, row, row + std::size_t(border));
+    fill_nan(out, row + std::size_t(w - border), row + std::size_t(w));
+
+    /// The covariance of each defined pixel's window, gathered into one batch.
+    std::size_t count = 0;
+    for (int ci = border; ci < w - border; ++ci) {
+      out.normals[row + ci] = Eigen::Vector3f::Constant(kNaN);
+      out.curvature[row + ci] = kNaN;
+      if (!std::isfinite(cloud.points[row + ci].z())) continue;
+      const float smoothing = std::min(distance[ci], size);
+      if (!(smoothing > 2.0f)) continue;
+      /// PCL's setRectSize(s, s): the window starts s/2 before the pixel and spans s pixels.
+      const int side = static_cast<int>(smoothing);
+      const int x0 = ci - side / 2, top = ri - side / 2, x1 = x0 + side;
+      const Moments* upper = integral(top);
+      const Moments* lower = integral(top + side);
+      const Moments &a = lower[x1], &b = upper[x1], &c = lower[x0], &d = upper[x0];
+      double m[10];
+      for (int k = 0; k < 10; ++k) m[k] = a.v[k] - b.v[k] - c.v[k] + d.v[k];
+      if (m[9] < 3) continue;
+      const double inv_n = 1.0 / m[9];
+      for (int k = 0; k < 9; ++k) m[k] *= inv_n;
+      s.xx[count] = m[3] - m[0] * m[0];
+      s.xy[count] = m[4] - m[0] * m[1];
+      s.xz[count] = m[5] - m[0] * m[2];
+      s.yy[count] = m[6] - m[1] * m[1];
+      s.yz[count] = m[7] - m[1] * m[2];
+      s.zz[count] = m[8] - m[2] * m[2];
+      s.column[count++] = ci;
+    }
+    smallest_eigenpairs(
+        {s.xx.data(), s.xy.data(), s.xz.data(), s.yy.data(), s.yz.data(), s.zz.data()}, count,
+        {s.nx.data(), s.ny.data(), s.nz.data(), s.curvature.data()});
+    for (std::size_t k = 0; k < count; ++k) {
+      Eigen::Vector3f normal(s.nx[k], s.ny[k], s.nz[k]);
+      if (!normal.allFinite()) continue;
+      const std::size_t index = row + std::size_t(s.column[k]);
+      if ((viewpoint - cloud.points[index]).dot(normal) < 0) normal = -normal;
+      out.normals[index] = normal;
+      out.curvature[index] = s.curvature[k];
+    }
+  }
 }
 
 }  // namespace
@@ -120,63 +164,26 @@ const Moments* integral_moments(const OrganizedCloud& cloud, const Eigen::Vector
 NormalCloud estimate_fast_normals(const OrganizedCloud& cloud, const NormalOptions& options) {
   if (!cloud.organized()) throw std::invalid_argument("fast normals need an organized cloud");
   NormalCloud out;
-  out.normals.assign(cloud.size(), Eigen::Vector3f::Constant(kNaN));
-  out.curvature.assign(cloud.size(), kNaN);
+  /// Every entry is written below, by the band that owns its row.
+  out.normals.resize(cloud.size());
+  out.curvature.resize(cloud.size());
   const int w = cloud.width, h = cloud.height;
   const int border = static_cast<int>(options.normal_smoothing_size);
-  if (w <= 2 * border || h <= 2 * border) return out;
-
-  /// Centring on the mean keeps E[xxᵀ] − E[x]E[x]ᵀ well conditioned for distant surfaces.
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  double count = 0;
-  for (const auto& p : cloud.points)
-    if (p.allFinite()) centre += p.cast<double>(), count += 1;
-  if (count == 0) return out;
-  centre /= count;
-
-  const std::vector<float> distance = edge_distance_map(cloud, options.max_depth_change_factor);
-  const Moments* table = integral_moments(cloud, centre, options.threads);
-  const std::size_t stride = std::size_t(w) + 1;
-  const Eigen::Vector3f viewpoint = cloud.viewpoint;
-
-  parallel_for(std::size_t(h - 2 * border), options.threads, [&](std::size_t k) {
-    const int ri = border + int(k);
-    for (int ci = border; ci < w - border; ++ci) {
-      const std::size_t index = std::size_t(ri) * w + ci;
-      const Eigen::Vector3f& p = cloud.points[index];
-      if (!std::isfinite(p.z())) continue;
-      const float smoothing = std::min(distance[index], options.normal_smoothing_size);
-      if (!(smoothing > 2.0f)) continue;
-      /// PCL's setRectSize(s, s): the window starts s/2 before the pixel and spans s pixels.
-      const int s = static_cast<int>(smoothing);
-      const std::size_t x0 = ci - s / 2, y0 = ri - s / 2, x1 = x0 + s, y1 = y0 + s;
-      const Moments& a = table[y1 * stride + x1];
-      const Moments& b = table[y0 * stride + x1];
-      const Moments& c = table[y1 * stride + x0];
-      const Moments& d = table[y0 * stride + x0];
-      const double n = a.n - b.n - c.n + d.n;
-      if (n < 3) continue;
-      double m[9];
-      for (int j = 0; j < 9; ++j) m[j] = (a.s[j] - b.s[j] - c.s[j] + d.s[j]) / n;
-      Eigen::Matrix3d cov;
-      cov(0, 0) = m[3] - m[0] * m[0];
-      cov(0, 1) = cov(1, 0) = m[4] - m[0] * m[1];
-      cov(0, 2) = cov(2, 0) = m[5] - m[0] * m[2];
-      cov(1, 1) = m[6] - m[1] * m[1];
-      cov(1, 2) = cov(2, 1) = m[7] - m[1] * m[2];
-      cov(2, 2) = m[8] - m[2] * m[2];
-      /// The statistics need double (integral sums of squares); the solve does not, and float
-      /// trigonometry costs half as much.
-      const Eigen::Matrix3f covf = cov.cast<float>();
-      float eigenvalue;
-      Eigen::Vector3f normal;
-      smallest_eigenpair(covf, eigenvalue, normal);
-      if (!normal.allFinite()) continue;
-      const float trace = covf.trace();
-      if ((viewpoint - p).dot(normal) < 0) normal = -normal;
-      out.normals[index] = normal;
-      out.curvature[index] = trace != 0 ? std::abs(eigenvalue / trace) : 0.0f;
+  if (w <= 2 * border || h <= 2 * border) {
+    fill_nan(out, 0, cloud.size());
+    return out;
+  }
+  const std::size_t bands = (std::size_t(h) + kBandRows - 1) / kBandRows;
+  parallel_for(bands, options.threads, [&](std::size_t k) {
+    const int r0 = int(k) * kBandRows, r1 = std::min(h, r0 + kBandRows);
+    const int a = std::max(r0, border), b = std::min(r1, h - border);
+    if (a >= b) {
+      fill_nan(out, std::size_t(r0) * w, std::size_t(r1) * w);
+      return;
     }
+    fill_nan(out, std::size_t(r0) * w, std::size_t(a) * w);
+    fill_nan(out, std::size_t(b) * w, std::size_t(r1) * w);
+    band_normals(cloud, options, a, b, out);
   });
   return out;
 }

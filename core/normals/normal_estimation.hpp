@@ -42,9 +42,9 @@ struct NormalOptions {
 /// Normals of an organized cloud (the window search is used for the exact method).
 NormalCloud estimate_normals(const OrganizedCloud& cloud, const NormalOptions& options);
 
-/// The fast method alone: PCA (a float solve) of window statistics from integral images (in double,
-/// centred on the cloud's mean), windows as IntegralImageNormalEstimation picks them. `cloud` must
-/// be organized.
+/// The fast method alone: PCA (a vectorized double solve) of window statistics from integral
+/// images (in double, per band of rows, centred on the band's mean), windows as
+/// IntegralImageNormalEstimation picks them. `cloud` must be organized.
 NormalCloud estimate_fast_normals(const OrganizedCloud& cloud, const NormalOptions& options);
 
 /// Exact normals over any search (unorganized clouds, PCL's k-search semantics in tests).
