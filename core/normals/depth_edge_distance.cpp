@@ -2,9 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace kinsim::core {
+
+namespace {
+constexpr float kMax = std::numeric_limits<float>::max();
+}  // namespace
 
 void depth_edge_distance(const OrganizedCloud& cloud, float factor, float cap, int row_begin,
                          int row_end, float* out) {
@@ -17,20 +22,33 @@ void depth_edge_distance(const OrganizedCloud& cloud, float factor, float cap, i
   mask.assign((rows + 2) * std::size_t(w), 255);
   map.resize(rows * std::size_t(w));
 
-  /// PCL's mask loop over the rows that decide rows [a, b): each pixel compares itself with
-  /// its right and lower neighbours and clears both on an edge. Local row 0 is image row a − 1.
+  /// PCL's mask: each pixel compares itself with its right and lower neighbours and clears
+  /// both on an edge. Rows [a − 1, b) decide rows [a, b); local mask row 0 is image row a − 1.
+  /// The comparisons are taken first, branch-free, so that the loops vectorize.
   auto local = [&](int r) { return mask.data() + std::size_t(r - a + 1) * w; };
-  for (int ri = std::max(0, a - 1); ri < std::min(b, h - 1); ++ri) {
+  thread_local std::vector<unsigned char> right_edges, down_edges;
+  right_edges.resize(std::size_t(w));
+  down_edges.resize(std::size_t(w));
+  /// Plain pointers: a char store through the vectors could alias their own data pointers.
+  unsigned char* __restrict right = right_edges.data();
+  unsigned char* __restrict down = down_edges.data();
+  for (int ri = std::max(0, a - 1); w > 1 && ri < std::min(b, h - 1); ++ri) {
     const Eigen::Vector3f* p = cloud.points.data() + std::size_t(ri) * w;
-    unsigned char* m = local(ri);
     for (int ci = 0; ci + 1 < w; ++ci) {
       const float depth = p[ci].z(), depth_r = p[ci + 1].z(), depth_d = p[ci + w].z();
       const float change = factor * (std::abs(depth) + 1.0f) * 2.0f;
-      if (std::fabs(depth - depth_r) > change || !std::isfinite(depth) || !std::isfinite(depth_r))
-        m[ci] = m[ci + 1] = 0;
-      if (std::fabs(depth - depth_d) > change || !std::isfinite(depth) || !std::isfinite(depth_d))
-        m[ci] = m[ci + w] = 0;
+      /// PCL's |Δ| > change || !finite(depth) || !finite(other): NaN fails every <=, and
+      /// |v| <= FLT_MAX is isfinite(v).
+      const bool finite = std::abs(depth) <= kMax;
+      right[ci] = !((std::abs(depth - depth_r) <= change) & finite & (std::abs(depth_r) <= kMax));
+      down[ci] = !((std::abs(depth - depth_d) <= change) & finite & (std::abs(depth_d) <= kMax));
     }
+    unsigned char* __restrict m = local(ri);
+    unsigned char* __restrict below = m + w;
+    m[0] &= (right[0] | down[0]) ? 0 : 255;
+    for (int ci = 1; ci + 1 < w; ++ci) m[ci] &= (right[ci] | down[ci] | right[ci - 1]) ? 0 : 255;
+    m[w - 1] &= right[w - 2] ? 0 : 255;
+    for (int ci = 0; ci + 1 < w; ++ci) below[ci] &= down[ci] ? 0 : 255;
   }
   /// Initialising with min(w + h, cap) instead of PCL's w + h gives min(d, cap) everywhere:
   /// min and + 1 commute with the cap.

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/parallel.hpp"
+#include "common/simd.hpp"
 #include "core/normals/depth_edge_distance.hpp"
 #include "core/normals/normal_estimation.hpp"
 #include "core/normals/smallest_eigenpairs.hpp"
@@ -41,7 +42,8 @@ struct BandScratch {
   std::vector<float> distance;  ///< edge distance, capped, of the band's rows
   std::vector<Moments> ring;    ///< integral rows I(y), y − y0 modulo ring_rows
   std::vector<double> xx, xy, xz, yy, yz, zz;
-  std::vector<int> column;  ///< the pixel of each batch entry
+  std::vector<int> column;                  ///< the pixel of each batch entry
+  std::vector<const Moments*> window_rows;  ///< the ring rows an output row's windows reach
   std::vector<float> nx, ny, nz, curvature;
 
   void reserve(std::size_t w, std::size_t ring_rows) {
@@ -65,6 +67,7 @@ Eigen::Vector3d band_centre(const OrganizedCloud& cloud, int r0, int r1) {
 }
 
 /// I(y + 1) = I(y) + the running sums of row y; entry 0 of each integral row is zero.
+KINSIM_SIMD_CLONES
 void add_integral_row(const OrganizedCloud& cloud, int y, const Eigen::Vector3d& centre,
                       const Moments* above, Moments* row) {
   const Eigen::Vector3f* p = cloud.points.data() + std::size_t(y) * cloud.width;
@@ -110,9 +113,14 @@ void band_normals(const OrganizedCloud& cloud, const NormalOptions& options, int
   int built = y0;  ///< the last integral row in the ring
   const Eigen::Vector3f viewpoint = cloud.viewpoint;
 
+  std::vector<const Moments*>& window_rows = s.window_rows;
+  window_rows.resize(std::size_t(ring_rows));
   for (int ri = r0; ri < r1; ++ri) {
     for (; built < ri + half_after; ++built)
       add_integral_row(cloud, built, centre, integral(built), integral(built + 1));
+    /// Integral rows ri − border/2 ... ri + ⌈border/2⌉, looked up once per row, not per pixel.
+    for (int k = 0; k < ring_rows; ++k)
+      window_rows[std::size_t(k)] = integral(ri - half_before + k);
     const std::size_t row = std::size_t(ri) * w;
     const float* distance = s.distance.data() + std::size_t(ri - r0) * w;
     fill_nan(out, row, row + std::size_t(border));
@@ -129,8 +137,8 @@ void band_normals(const OrganizedCloud& cloud, const NormalOptions& options, int
       /// PCL's setRectSize(s, s): the window starts s/2 before the pixel and spans s pixels.
       const int side = static_cast<int>(smoothing);
       const int x0 = ci - side / 2, top = ri - side / 2, x1 = x0 + side;
-      const Moments* upper = integral(top);
-      const Moments* lower = integral(top + side);
+      const Moments* upper = window_rows[std::size_t(top - ri + half_before)];
+      const Moments* lower = window_rows[std::size_t(top + side - ri + half_before)];
       const Moments &a = lower[x1], &b = upper[x1], &c = lower[x0], &d = upper[x0];
       double m[10];
       for (int k = 0; k < 10; ++k) m[k] = a.v[k] - b.v[k] - c.v[k] + d.v[k];
