@@ -21,5 +21,9 @@ set_source_files_properties(normals/ball_footprint.cpp PROPERTIES COMPILE_OPTION
 # divisions and selects unconditionally; neither option changes a result.
 set_source_files_properties(features/pair_bins.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# The batch eigen solver's loop vectorizes only when GCC may also compute the square roots and
+# quotients of the branch not taken (no FP traps: values and rounding are unchanged).
+set_source_files_properties(normals/smallest_eigenpairs.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 install(TARGETS kinsim_core EXPORT kinsimTargets)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/core FILES_MATCHING PATTERN "*.hpp")
