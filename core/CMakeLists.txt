@@ -15,7 +15,7 @@ target_link_libraries(kinsim_core PUBLIC kinsim::common Eigen3::Eigen
 # Same bits from every SIMD clone (common/simd.hpp) and from PCL's baseline build: no fused
 # multiply-adds the source does not write.
 target_compile_options(kinsim_core PRIVATE -ffp-contract=off)
-# The ball footprint's per-row square roots vectorize only without errno (never read here).
-set_source_files_properties(normals/ball_footprint.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# The batched eigen solve's square roots vectorize only without errno (never read here).
+set_source_files_properties(normals/lane_planes.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 install(TARGETS kinsim_core EXPORT kinsimTargets)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/core FILES_MATCHING PATTERN "*.hpp")

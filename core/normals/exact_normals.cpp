@@ -1,19 +1,21 @@
 /// Exact normals: PCA of every valid point within the radius, reproducing PCL NormalEstimation
 /// (features/impl/normal_3d.hpp) step for step so the results agree to float rounding. On an
-/// organized frame the neighbourhood sums come straight from a SIMD scan of each point's ball
-/// footprint (no neighbour list, no sort); the sums then differ from PCL's sequential float
-/// sums only by their order of addition.
+/// organized frame the neighbourhood sums come straight from a SIMD sweep of a pixel window
+/// shared by a run of points (no neighbour list, no sort); they differ from PCL's sequential
+/// float sums only by their order of addition, and where that order could matter the point is
+/// recomputed in PCL's order.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "common/parallel.hpp"
-#include "core/normals/ball_footprint.hpp"
-#include "core/normals/ball_moments.hpp"
 #include "core/normals/covariance.hpp"
 #include "core/normals/eigen33.hpp"
+#include "core/normals/lane_planes.hpp"
 #include "core/normals/normal_estimation.hpp"
+#include "core/normals/run_moments.hpp"
 #include "core/search/organized_search.hpp"
 
 namespace kinsim::core {
@@ -40,53 +42,57 @@ void plane_from_covariance(const Eigen::Matrix3f& covariance, const Eigen::Vecto
   normal = n;
 }
 
-/// Neighbouring pixels closer than this fraction of r share one scan: the footprint of the
-/// ball around their midpoint that holds both balls is barely larger than either.
-constexpr float kPairSpacing = 0.25f;
+/// PCL's computation for one point: its neighbours in PCL's order (distance, then index),
+/// their float sums in that order, and PCL's eigen solve.
+void pcl_order_normal(const OrganizedCloud& cloud, const OrganizedWindowSearch& search,
+                      std::size_t i, float radius, std::vector<int>& indices,
+                      std::vector<float>& sqr_distances, NormalCloud& out) {
+  search.radius_search(i, radius, indices, sqr_distances);
+  if (indices.size() < 3) return;
+  Eigen::Matrix3f covariance;
+  neighbourhood_covariance(cloud.points, indices.data(), indices.size(), covariance);
+  plane_from_covariance(covariance, cloud.points[i], cloud.viewpoint, out.normals[i],
+                        out.curvature[i]);
+}
 
-/// Exact normals of an organized frame. Rows of query points are spread over the threads;
-/// within a row, two neighbouring points on one surface are scanned together (the loads, the
-/// footprint and the loop shared), which leaves each point's sums unchanged (ball_moments.hpp).
+/// Exact normals of an organized frame, run by run (kRunLanes pixels of a row): one window
+/// sweep gives every lane's sums, one batched solve its plane and how far PCL's rounding could
+/// move it; the few lanes where that could exceed kPclRoundingTolerance (near-degenerate
+/// neighbourhoods, normals seen edge-on) are recomputed in PCL's order and precision. Rows are
+/// spread over the threads; every point's result depends on its neighbourhood alone.
 NormalCloud organized_exact_normals(const OrganizedCloud& cloud, float radius, int threads) {
   NormalCloud out;
   out.normals.assign(cloud.size(), Eigen::Vector3f::Constant(kNaN));
   out.curvature.assign(cloud.size(), kNaN);
-  const CoordinateGrid grid(cloud);
-  const BallFootprint footprint(cloud.intrinsics, max_reprojection_error(cloud, cloud.intrinsics),
-                                cloud.width, cloud.height);
-  auto finish = [&](std::size_t i, const BallMoments& m) {
-    if (m.count < 3) return;
-    Eigen::Matrix3f covariance;
-    covariance_from_sums(m.sums, std::size_t(m.count), covariance);
-    plane_from_covariance(covariance, cloud.points[i], cloud.viewpoint, out.normals[i],
-                          out.curvature[i]);
-  };
-  const float pair_spacing = kPairSpacing * radius;
+  const CoordinatePlanes planes(cloud);
+  const OrganizedWindowSearch search(cloud);
+  const std::size_t stride = planes.stride();
   parallel_for_chunks(std::size_t(cloud.height), threads, 4, [&](std::size_t v0, std::size_t v1) {
-    BallRows rows;
-    BallMoments m0, m1;
+    RunMoments moments;
+    LanePlanes fit;
+    float q[3][kRunLanes];
+    std::vector<int> indices;
+    std::vector<float> sqr_distances;
     for (std::size_t v = v0; v < v1; ++v) {
-      const std::size_t end = (v + 1) * cloud.width;
-      for (std::size_t i = v * cloud.width; i < end;) {
-        const Eigen::Vector3f& p = cloud.points[i];
-        if (!p.allFinite()) {
-          ++i;
-          continue;
-        }
-        if (i + 1 < end && cloud.points[i + 1].allFinite() &&
-            (cloud.points[i + 1] - p).norm() < pair_spacing) {
-          const Eigen::Vector3d a = p.cast<double>(), b = cloud.points[i + 1].cast<double>();
-          const Eigen::Vector3d mid = 0.5 * (a + b);
-          /// 1 µm over the exact enclosing radius absorbs the rounding of the midpoint.
-          footprint.rows(mid, double(radius) + (a - mid).norm() + 1e-6, rows);
-          ball_moments_pair(grid, p, cloud.points[i + 1], radius, rows, m0, m1);
-          finish(i, m0);
-          finish(i + 1, m1);
-          i += 2;
-        } else {
-          footprint.rows(p, radius, rows);
-          finish(i, ball_moments(grid, p, radius, rows));
-          ++i;
+      for (int u0 = 0; u0 < cloud.width; u0 += kRunLanes) {
+        unsigned unbounded = 0;
+        const RunWindow window = run_window(planes, cloud.intrinsics, search.grid_error_px(),
+                                            int(v), u0, radius, unbounded);
+        run_moments(planes, int(v), u0, window, radius, moments);
+        const std::size_t at = v * stride + CoordinatePlanes::kPad + std::size_t(u0);
+        for (int k = 0; k < kRunLanes; ++k)
+          q[0][k] = planes.x()[at + k], q[1][k] = planes.y()[at + k], q[2][k] = planes.z()[at + k];
+        lane_planes(moments, q, cloud.viewpoint, fit);
+        const unsigned settled = fit.settled & ~unbounded;
+        const int lanes = std::min(kRunLanes, cloud.width - u0);
+        for (int k = 0; k < lanes; ++k) {
+          const std::size_t i = v * std::size_t(cloud.width) + std::size_t(u0 + k);
+          if (settled >> k & 1u) {
+            out.normals[i] = Eigen::Vector3f(fit.nx[k], fit.ny[k], fit.nz[k]);
+            out.curvature[i] = fit.curvature[k];
+          } else if (cloud.points[i].allFinite()) {
+            pcl_order_normal(cloud, search, i, radius, indices, sqr_distances, out);
+          }
         }
       }
     }

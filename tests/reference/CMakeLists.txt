@@ -29,7 +29,7 @@ add_executable(kinsim_normals_reference_tests normals_pcl_test.cpp)
 target_include_directories(kinsim_normals_reference_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(kinsim_normals_reference_tests PRIVATE ${PCL_DEFINITIONS}
   KINSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KINSIM_TEST_DATA_DIR="${KINSIM_TEST_DATA_DIR}")
-target_link_libraries(kinsim_normals_reference_tests PRIVATE kinsim::core
+target_link_libraries(kinsim_normals_reference_tests PRIVATE kinsim::core kinsim::render
   ${PCL_COMMON_LIBRARIES} ${PCL_FEATURES_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
   ${PCL_KDTREE_LIBRARIES} ${PCL_IO_LIBRARIES} GTest::gtest_main kinsim_warnings)
 gtest_discover_tests(kinsim_normals_reference_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}

@@ -18,6 +18,10 @@
 #include "core/io/pcd_cloud.hpp"
 #include "core/normals/normal_estimation.hpp"
 #include "core/search/organized_search.hpp"
+#include "render/noise/noise_config.hpp"
+#include "render/scene/scene_spec.hpp"
+#include "render/sensor/sensor_model.hpp"
+#include "render/sequence/sequence_renderer.hpp"
 #include "tests/core/synthetic_cloud.hpp"
 
 namespace {
@@ -151,6 +155,30 @@ TEST(NormalsPcl, TableSceneMatchesNormalEstimation) {
 
 TEST(NormalsPcl, Office1MatchesNormalEstimation) {
   compare_with_pcl(load_real("office1.pcd"), "office1");
+}
+
+/// Frame 0 of a scene from scenes/, rendered at VGA with the Kinect noise model on: the noisy,
+/// often ill-conditioned neighbourhoods where PCL's own float rounding decides the last digits.
+OrganizedCloud noisy_rendered(const std::string& scene) {
+  kinsim::SceneSpec spec =
+      kinsim::load_scene(std::string(KINSIM_SOURCE_DIR) + "/scenes/" + scene + ".yaml");
+  spec.sensor = *kinsim::SensorModel::preset("kinect-vga");
+  spec.noise = *kinsim::NoiseConfig::preset("kinect");
+  const kinsim::Frame frame = kinsim::SequenceRenderer(spec).render(0);
+  OrganizedCloud cloud;
+  cloud.width = frame.width();
+  cloud.height = frame.height();
+  cloud.points = frame.points;
+  cloud.intrinsics = {frame.sensor.fx, frame.sensor.fy, frame.sensor.cx, frame.sensor.cy};
+  return cloud;
+}
+
+TEST(NormalsPcl, NoisyRenderedDefaultSceneMatchesNormalEstimation) {
+  compare_with_pcl(noisy_rendered("default"), "rendered default (noise kinect)");
+}
+
+TEST(NormalsPcl, NoisyRenderedTabletopMatchesNormalEstimation) {
+  compare_with_pcl(noisy_rendered("tabletop"), "rendered tabletop (noise kinect)");
 }
 
 TEST(NormalsPcl, WriterIsByteCompatibleWithSavePCDFileBinary) {
