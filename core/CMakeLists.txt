@@ -15,8 +15,6 @@ target_link_libraries(kinsim_core PUBLIC kinsim::common Eigen3::Eigen
 # Same bits from every SIMD clone (common/simd.hpp) and from PCL's baseline build: no fused
 # multiply-adds the source does not write.
 target_compile_options(kinsim_core PRIVATE -ffp-contract=off)
-# The ball footprint's per-row square roots vectorize only without errno (never read here).
-set_source_files_properties(normals/ball_footprint.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 # The pair kernel vectorizes only when the compiler may evaluate every lane's square roots,
 # divisions and selects unconditionally; neither option changes a result.
 set_source_files_properties(features/pair_bins.cpp PROPERTIES
@@ -25,5 +23,7 @@ set_source_files_properties(features/pair_bins.cpp PROPERTIES
 # quotients of the branch not taken (no FP traps: values and rounding are unchanged).
 set_source_files_properties(normals/smallest_eigenpairs.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# The batched eigen solve's square roots vectorize only without errno (never read here).
+set_source_files_properties(normals/lane_planes.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 install(TARGETS kinsim_core EXPORT kinsimTargets)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/core FILES_MATCHING PATTERN "*.hpp")
