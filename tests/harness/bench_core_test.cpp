@@ -4,41 +4,22 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/kinsim_process.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-Result kinsim(const std::string& args, const fs::path& err) {
-  const std::string cmd = std::string(KINSIM_BINARY) + " " + args + " 2>" + err.string();
-  Result r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = kinsim::testing::slurp(err);
-  return r;
-}
+using Result = kinsim::testing::KinsimRun;
 
 class BenchCore : public kinsim::testing::ScratchDirTest {
  protected:
-  Result run(const std::string& args) { return kinsim("bench core " + args, dir_ / "stderr"); }
+  Result run(const std::string& args) { return kinsim::testing::run_kinsim("bench core " + args); }
 };
 
 void expect_timing_row(const nlohmann::json& row) {

@@ -2,46 +2,23 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/kinsim_process.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
 using kinsim::testing::slurp;
+using Result = kinsim::testing::KinsimRun;
 
-/// Runs `kinsim ARGS` with stdout and stderr captured separately.
-Result kinsim(const std::string& args) {
-  static int counter = 0;
-  const fs::path err = fs::temp_directory_path() / ("kinsim_cli_err_" + std::to_string(::getpid()) +
-                                                    "_" + std::to_string(counter++));
-  const std::string cmd = std::string(KINSIM_BINARY) + " " + args + " 2>" + err.string();
-  Result r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err);
-  fs::remove(err);
-  return r;
-}
+Result kinsim(const std::string& args) { return kinsim::testing::run_kinsim(args); }
 
 class Cli : public kinsim::testing::ScratchDirTest {
  protected:
