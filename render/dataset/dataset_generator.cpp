@@ -22,6 +22,7 @@
 #include "render/io/pcd_io.hpp"
 #include "render/io/sha256.hpp"
 #include "render/noise/noise_config_json.hpp"
+#include "render/sequence/manifest_json.hpp"
 
 #ifndef KINSIM_VERSION
 #define KINSIM_VERSION "0.0.0"
@@ -33,25 +34,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-json pose_json(const Eigen::Isometry3d& pose) {
-  const Eigen::Quaterniond q(pose.rotation());
-  const Eigen::Vector3d t = pose.translation();
-  return {{"position", {t.x(), t.y(), t.z()}}, {"orientation_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-}
-
-json sensor_json(const SensorModel& s) {
-  return {{"name", s.name},
-          {"width", s.width},
-          {"height", s.height},
-          {"fx", s.fx},
-          {"fy", s.fy},
-          {"cx", s.cx},
-          {"cy", s.cy},
-          {"baseline", s.baseline},
-          {"min_range", s.min_range},
-          {"max_range", s.max_range}};
-}
 
 /// Appends finished samples' manifest lines, one write(2) per line, so a killed run leaves at
 /// most its last line cut (read_manifest skips it).

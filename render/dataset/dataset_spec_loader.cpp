@@ -189,32 +189,16 @@ class DatasetSpecParser {
 
 DatasetSpec parse_dataset_spec(const std::string& yaml, const std::string& display_name,
                                const std::filesystem::path& base_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    std::ostringstream msg;
-    msg << display_name << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
-    throw SceneError(msg.str());
-  }
-  try {
+  return parse_yaml_document(yaml, display_name, [&](const YAML::Node& root) {
     DatasetSpec spec = DatasetSpecParser(display_name, base_dir).parse(root);
     spec.text = yaml;
     return spec;
-  } catch (const YAML::Exception& e) {
-    std::ostringstream msg;
-    msg << display_name << ":" << e.mark.line + 1 << ": " << e.msg;
-    throw SceneError(msg.str());
-  }
+  });
 }
 
 DatasetSpec load_dataset_spec(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string() + ": cannot open dataset spec (missing or unreadable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(file.string() + ": cannot read dataset spec");
-  return parse_dataset_spec(text.str(), file.string(), file.parent_path());
+  return parse_dataset_spec(read_yaml_file(file, "dataset spec"), file.string(),
+                            file.parent_path());
 }
 
 }  // namespace kinsim

@@ -412,30 +412,13 @@ class SceneParser {
 
 SceneSpec parse_scene(const std::string& yaml, const std::string& display_name,
                       const std::filesystem::path& base_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    std::ostringstream msg;
-    msg << display_name << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
-    throw SceneError(msg.str());
-  }
-  try {
+  return parse_yaml_document(yaml, display_name, [&](const YAML::Node& root) {
     return SceneParser(display_name, base_dir).parse(root);
-  } catch (const YAML::Exception& e) {
-    std::ostringstream msg;
-    msg << display_name << ":" << e.mark.line + 1 << ": " << e.msg;
-    throw SceneError(msg.str());
-  }
+  });
 }
 
 SceneSpec load_scene(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string() + ": cannot open scene file (missing or unreadable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(file.string() + ": cannot read scene file");
-  return parse_scene(text.str(), file.string(), file.parent_path());
+  return parse_scene(read_yaml_file(file, "scene file"), file.string(), file.parent_path());
 }
 
 }  // namespace kinsim

@@ -3,6 +3,8 @@
 /// each failure is a SceneError whose what() is one line, "<file>:<line>: <cause>".
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <string>
@@ -91,5 +93,36 @@ class YamlReader {
  private:
   std::string file_;
 };
+
+/// Parses one YAML document with `parse(root)`; a malformed document or a yaml-cpp error
+/// during parsing becomes a SceneError "<display_name>:<line>: <cause>".
+template <typename Parse>
+auto parse_yaml_document(const std::string& yaml, const std::string& display_name, Parse&& parse) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream msg;
+    msg << display_name << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
+    throw SceneError(msg.str());
+  }
+  try {
+    return parse(root);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream msg;
+    msg << display_name << ":" << e.mark.line + 1 << ": " << e.msg;
+    throw SceneError(msg.str());
+  }
+}
+
+/// The whole text of a YAML file; `kind` ("scene file", "dataset spec") names it in errors.
+inline std::string read_yaml_file(const std::filesystem::path& file, const std::string& kind) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SceneError(file.string() + ": cannot open " + kind + " (missing or unreadable)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw SceneError(file.string() + ": cannot read " + kind);
+  return text.str();
+}
 
 }  // namespace kinsim

@@ -15,6 +15,7 @@
 #include "render/io/preview.hpp"
 #include "render/io/sha256.hpp"
 #include "render/noise/noise_config_json.hpp"
+#include "render/sequence/manifest_json.hpp"
 
 #ifndef KINSIM_VERSION
 #define KINSIM_VERSION "0.0.0"
@@ -31,12 +32,6 @@ std::string frame_name(int index) {
 namespace {
 
 using nlohmann::json;
-
-json pose_json(const Eigen::Isometry3d& pose) {
-  const Eigen::Quaterniond q(pose.rotation());
-  const Eigen::Vector3d t = pose.translation();
-  return {{"position", {t.x(), t.y(), t.z()}}, {"orientation_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-}
 
 /// Depth in whole millimetres, 0 = no return (OpenNI / Kinect SDK convention).
 std::vector<std::uint16_t> depth_units(const std::vector<float>& depth, double per_metre) {
@@ -210,16 +205,7 @@ void SequenceWriter::finish() {
       {"depth_png", options_.layout == OutputLayout::kTum ? "uint16, 1/5000 m, 0 = invalid"
                                                           : "uint16, millimetres, 0 = invalid"},
       {"camera_pose", "optical frame in the world"}};
-  m["sensor"] = {{"name", s.name},
-                 {"width", s.width},
-                 {"height", s.height},
-                 {"fx", s.fx},
-                 {"fy", s.fy},
-                 {"cx", s.cx},
-                 {"cy", s.cy},
-                 {"baseline", s.baseline},
-                 {"min_range", s.min_range},
-                 {"max_range", s.max_range}};
+  m["sensor"] = sensor_json(s);
   json classes = json::array();
   for (std::size_t c = 0; c < world_.classes().size(); ++c)
     classes.push_back({{"id", c + 1}, {"name", world_.classes()[c]}});
