@@ -40,6 +40,7 @@ endif()
 add_subdirectory(common)
 add_subdirectory(render)
 add_subdirectory(core)
+add_subdirectory(recognition)
 add_subdirectory(harness)
 
 if(KINSIM_BUILD_TESTS)
@@ -47,7 +48,7 @@ if(KINSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# ---- Installed CMake package: find_package(kinsim) -> kinsim::render, kinsim::core ----------
+# ---- Installed CMake package: find_package(kinsim) -> kinsim::render, core, recognition
 include(CMakePackageConfigHelpers)
 set(KINSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kinsim)
 install(EXPORT kinsimTargets NAMESPACE kinsim:: DESTINATION ${KINSIM_CMAKE_DIR})

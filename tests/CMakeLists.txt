@@ -31,6 +31,8 @@ endif()
 if(TARGET kinsim_harness_tests)
   add_dependencies(kinsim_harness_tests kinsim)
 endif()
+kinsim_test_folder(kinsim_recognition_tests recognition kinsim::recognition
+  nlohmann_json::nlohmann_json)
 kinsim_test_folder(kinsim_noise_tests noise kinsim::render)
 if(TARGET kinsim_noise_tests)
   add_dependencies(kinsim_noise_tests kinsim)

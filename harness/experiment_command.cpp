@@ -1,0 +1,103 @@
+/// kinsim experiment NAME --out DIR [--full] [--seed S] [--threads N]
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "common/stopwatch.hpp"
+#include "harness/command.hpp"
+#include "harness/experiment.hpp"
+#include "render/io/atomic_file.hpp"
+
+namespace kinsim::cli {
+
+const std::vector<ExperimentDefinition>& experiments() {
+  static const std::vector<ExperimentDefinition> table = {
+  };
+  return table;
+}
+
+const ExperimentDefinition* find_experiment(const std::string& name) {
+  for (const auto& e : experiments())
+    if (name == e.name) return &e;
+  return nullptr;
+}
+
+void write_experiment_result(const ExperimentOptions& options, const ExperimentResult& result,
+                             double seconds) {
+  namespace fs = std::filesystem;
+  fs::create_directories(options.out);
+  nlohmann::json j = {{"experiment", result.name}, {"metrics", result.metrics},
+                      {"targets", result.targets}, {"met", result.met},
+                      {"full", options.full},      {"seed", options.seed},
+                      {"seconds", seconds},        {"details", result.details}};
+  write_file_atomic(options.out / "result.json", j.dump(2) + "\n");
+  std::string md = "# Experiment `" + result.name + "`\n\n" + result.markdown;
+  if (!result.plots.empty()) {
+    md += "\n## Plots\n\n";
+    for (const auto& [file, svg] : result.plots) md += "![" + file + "](" + file + ")\n";
+  }
+  md += std::string("\nTargets ") + (result.met ? "met" : "NOT met") + ". Command: `" +
+        command_line() + "`\n";
+  write_file_atomic(options.out / "result.md", md);
+  for (const auto& [file, svg] : result.plots) write_file_atomic(options.out / file, svg);
+}
+
+namespace {
+
+struct ExperimentArgs {
+  std::string name;
+  std::string out;
+  bool full = false;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  bool quiet = false;
+};
+
+void run(const ExperimentArgs& args) {
+  const ExperimentDefinition* definition = find_experiment(args.name);
+  if (!definition) {
+    std::string known;
+    for (const auto& e : experiments()) known += std::string(known.empty() ? "" : ", ") + e.name;
+    throw UsageError("unknown experiment '" + args.name + "' (known: " + known + ")");
+  }
+  ExperimentOptions options;
+  options.out = args.out.empty() ? std::filesystem::path("out/experiment") / args.name
+                                 : std::filesystem::path(args.out);
+  options.full = args.full;
+  options.seed = args.seed;
+  options.threads = args.threads;
+  options.progress = !args.quiet;
+  Stopwatch clock;
+  ExperimentResult result = definition->run(options);
+  result.name = definition->name;
+  const double seconds = clock.seconds();
+  write_experiment_result(options, result, seconds);
+  std::printf("%s", result.markdown.c_str());
+  std::printf("experiment %s: targets %s (%.1f s); %s\n", definition->name,
+              result.met ? "met" : "NOT met", seconds,
+              (options.out / "result.json").string().c_str());
+  if (!result.met) throw UsageError("experiment " + args.name + " missed a target");
+}
+
+}  // namespace
+
+void add_experiment_command(CLI::App& app) {
+  auto args = std::make_shared<ExperimentArgs>();
+  std::string help = "Run one of the seeds' experiments on rendered data; writes DIR/result.json, "
+                     "result.md and plots. Experiments:";
+  for (const auto& e : experiments()) help += std::string("\n  ") + e.name + ": " + e.summary;
+  auto* cmd = app.add_subcommand("experiment", help);
+  cmd->add_option("name", args->name, "Experiment name")->required();
+  cmd->add_option("--out", args->out, "Output directory (default out/experiment/NAME)");
+  cmd->add_flag("--full", args->full, "Run the whole protocol instead of the default subset");
+  cmd->add_option("--seed", args->seed, "Seed of every random draw")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quiet", args->quiet, "No progress lines");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace kinsim::cli

@@ -1,0 +1,17 @@
+# kinsim::recognition — segmentation and the recognizers built on the core's descriptors
+# (VFH/CVFH global, PFH/FPFH per point), with libsvm, FLANN and PCL underneath. Like the core it
+# works on any organized cloud and keeps PCL types out of its public headers.
+file(GLOB_RECURSE KINSIM_RECOGNITION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(kinsim_recognition STATIC ${KINSIM_RECOGNITION_SOURCES})
+add_library(kinsim::recognition ALIAS kinsim_recognition)
+set_target_properties(kinsim_recognition PROPERTIES EXPORT_NAME recognition
+  OUTPUT_NAME kinsim_recognition LINKER_LANGUAGE CXX)
+# Debian's libsvm ships no CMake or pkg-config file.
+find_path(KINSIM_LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
+find_library(KINSIM_LIBSVM_LIBRARY svm REQUIRED)
+target_include_directories(kinsim_recognition SYSTEM PRIVATE ${KINSIM_LIBSVM_INCLUDE_DIR})
+target_link_libraries(kinsim_recognition PUBLIC kinsim::core kinsim::common Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE $<BUILD_INTERFACE:kinsim_warnings> TBB::tbb ${KINSIM_LIBSVM_LIBRARY})
+install(TARGETS kinsim_recognition EXPORT kinsimTargets)
+install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/recognition
+  FILES_MATCHING PATTERN "*.hpp")

@@ -1,0 +1,103 @@
+#include "recognition/svm/svm_classifier.hpp"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace kinsim::recognition {
+namespace {
+
+/// Three classes on concentric rings in the plane (plus two noise dimensions): no linear
+/// boundary separates them, an RBF kernel does.
+void rings(std::size_t per_class, std::uint64_t seed, FeatureRows& x, std::vector<int>& y) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> angle(0.0f, 6.2831853f), jitter(-0.15f, 0.15f);
+  x = FeatureRows(4);
+  y.clear();
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t i = 0; i < per_class; ++i) {
+      const float r = 1.0f + static_cast<float>(c) + jitter(rng), a = angle(rng);
+      const float row[4] = {r * std::cos(a), r * std::sin(a), jitter(rng), jitter(rng)};
+      x.push_back(row, row + 4);
+      y.push_back(10 + 5 * c);  // labels need not be 0..k-1
+    }
+}
+
+double accuracy(const SvmClassifier& svm, const FeatureRows& x, const std::vector<int>& y) {
+  std::size_t hits = 0;
+  for (std::size_t i = 0; i < x.rows(); ++i) hits += svm.predict(x.row(i)).label == y[i];
+  return static_cast<double>(hits) / static_cast<double>(x.rows());
+}
+
+TEST(SvmClassifier, CrossValidatedRbfSeparatesRings) {
+  FeatureRows train, test;
+  std::vector<int> train_y, test_y;
+  rings(60, 1, train, train_y);
+  rings(60, 2, test, test_y);
+  SvmTrainingOptions options;
+  options.log2_c = {-3, 1, 5};
+  options.log2_gamma = {-7, -3, 1};
+  const SvmClassifier svm = SvmClassifier::train(train, train_y, options);
+  EXPECT_EQ(svm.labels(), (std::vector<int>{10, 15, 20}));
+  EXPECT_EQ(svm.cross_validation().grid.size(), 9u);
+  EXPECT_GT(svm.cross_validation().best_accuracy, 0.9);
+  // The smallest gamma with the smallest C underfits rings: the search must not pick it.
+  EXPECT_LT(svm.cross_validation().grid.front().accuracy, svm.cross_validation().best_accuracy);
+  EXPECT_GT(accuracy(svm, test, test_y), 0.95);
+  const SvmPrediction p = svm.predict(test.row(0));
+  EXPECT_GT(p.confidence, 0.0);
+  EXPECT_LE(p.confidence, 1.0);
+}
+
+TEST(SvmClassifier, GridSearchDoesNotDependOnThreads) {
+  FeatureRows x;
+  std::vector<int> y;
+  rings(40, 3, x, y);
+  SvmTrainingOptions options;
+  options.log2_c = {-1, 3, 7};
+  options.log2_gamma = {-5, -1};
+  options.threads = 1;
+  const SvmClassifier one = SvmClassifier::train(x, y, options);
+  options.threads = 2;
+  const SvmClassifier two = SvmClassifier::train(x, y, options);
+  ASSERT_EQ(one.cross_validation().grid.size(), two.cross_validation().grid.size());
+  for (std::size_t g = 0; g < one.cross_validation().grid.size(); ++g)
+    EXPECT_EQ(one.cross_validation().grid[g].accuracy, two.cross_validation().grid[g].accuracy);
+  EXPECT_EQ(one.serialize(), two.serialize());
+}
+
+TEST(SvmClassifier, SerializedModelPredictsTheSame) {
+  FeatureRows x, test;
+  std::vector<int> y, test_y;
+  rings(30, 4, x, y);
+  rings(30, 5, test, test_y);
+  SvmTrainingOptions options;
+  options.log2_c = {3};
+  options.log2_gamma = {-1};
+  const SvmClassifier svm = SvmClassifier::train(x, y, options);
+  EXPECT_TRUE(std::isnan(svm.cross_validation().best_accuracy));  // single point: no search
+  const SvmClassifier back = SvmClassifier::deserialize(svm.serialize());
+  EXPECT_EQ(back.dims(), 4u);
+  EXPECT_EQ(back.labels(), svm.labels());
+  EXPECT_EQ(back.parameters().c, 8.0);
+  for (std::size_t i = 0; i < test.rows(); ++i) {
+    EXPECT_EQ(back.predict(test.row(i)).label, svm.predict(test.row(i)).label);
+    EXPECT_EQ(back.predict(test.row(i)).confidence, svm.predict(test.row(i)).confidence);
+  }
+  EXPECT_EQ(back.serialize(), svm.serialize());
+}
+
+TEST(SvmClassifier, RejectsBadTrainingSetsAndModels) {
+  FeatureRows x(2);
+  const float a[2] = {0, 1}, b[2] = {1, 0};
+  x.push_back(a, a + 2);
+  x.push_back(b, b + 2);
+  EXPECT_THROW(SvmClassifier::train(x, {1}), std::invalid_argument);     // label count
+  EXPECT_THROW(SvmClassifier::train(x, {1, 1}), std::invalid_argument);  // one class
+  EXPECT_THROW(SvmClassifier::deserialize("not a model\n"), std::runtime_error);
+  EXPECT_THROW(SvmClassifier::deserialize("kinsim-svm 1\ndims 2\noffset 0\n"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace kinsim::recognition
