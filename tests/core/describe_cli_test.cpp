@@ -13,32 +13,18 @@
 #include "core/features/descriptors.hpp"
 #include "core/features/vfh.hpp"
 #include "core/io/pcd_cloud.hpp"
-#include "tests/support/scratch_dir.hpp"
+#include "tests/support/kinsim_process.hpp"
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string err;
-};
+using kinsim::testing::KinsimRun;
 
 class DescribeCli : public kinsim::testing::ScratchDirTest {
  protected:
-  Result run(const std::string& args) {
-    const std::string err = (dir_ / "stderr.txt").string();
-    const std::string cmd = std::string(KINSIM_BINARY) + " describe " + args + " 2>" + err;
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = kinsim::testing::slurp(err);
-    return r;
-  }
+  KinsimRun run(const std::string& args) { return kinsim::testing::run_kinsim("describe " + args); }
 
   void expect_failure(const std::string& args, const std::string& part) {
-    const Result r = run(args);
-    EXPECT_NE(r.code, 0) << args;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+    kinsim::testing::expect_one_line_error(run(args), args, part);
     EXPECT_FALSE(std::filesystem::exists(out())) << args;
   }
 
@@ -73,7 +59,7 @@ TEST_F(DescribeCli, WritesPclSignatureClouds) {
   const kinsim::core::BruteForceSearch search(bun.points);
   const kinsim::core::DescriptorInput in{bun.points, bun.normals, search};
 
-  Result r = run(bun0() + " " + out() + " --descriptor pfh --radius 0.01 --threads 2 --indices " +
+  KinsimRun r = run(bun0() + " " + out() + " --descriptor pfh --radius 0.01 --threads 2 --indices " +
                  file("idx.txt", "0\n12\n 200 \n"));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto pfh = kinsim::core::compute_pfh(in, {0, 12, 200}, 0.01f);
@@ -121,7 +107,7 @@ TEST_F(DescribeCli, RejectsBadClusterInput) {
   expect_failure(
       no_curvature + " " + out() + " --descriptor vfh --indices " + file("nan.txt", "0\n2\n"),
       "invalid");
-  const Result r = run(no_curvature + " " + out() + " --descriptor vfh");
+  const KinsimRun r = run(no_curvature + " " + out() + " --descriptor vfh");
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
@@ -134,7 +120,7 @@ TEST_F(DescribeCli, WritesVfhAndCvfhSignatureClouds) {
       "COUNT 308\nWIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA binary\n";
 
   for (const char* mode : {"pcl-compatible", "corrected"}) {
-    const Result r = run(bun0() + " " + out() + " --descriptor vfh --vfh-mode " + mode);
+    const KinsimRun r = run(bun0() + " " + out() + " --descriptor vfh --vfh-mode " + mode);
     ASSERT_EQ(r.code, 0) << r.err;
     kinsim::core::VfhOptions options;
     options.mode = *kinsim::core::parse_vfh_mode(mode);
@@ -150,7 +136,7 @@ TEST_F(DescribeCli, WritesVfhAndCvfhSignatureClouds) {
   std::string idx;
   std::vector<int> cluster;
   for (int i = 0; i < 300; ++i) idx += std::to_string(i) + "\n", cluster.push_back(i);
-  const Result r = run(bun0() + " " + out() +
+  const KinsimRun r = run(bun0() + " " + out() +
                        " --descriptor cvfh --radius 0.02 --cluster-tolerance 0.015"
                        " --angle-threshold 0.13 --curvature-threshold 0.025 --min-points 20"
                        " --threads 2 --indices " +

@@ -13,31 +13,21 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/pcd_cloud.hpp"
-#include "tests/support/scratch_dir.hpp"
+#include "tests/support/kinsim_process.hpp"
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string err;
-};
+using kinsim::testing::KinsimRun;
 
 class MotionCli : public kinsim::testing::ScratchDirTest {
  protected:
-  Result run(const std::string& sub, const std::string& args) {
-    const std::string err = (dir_ / "stderr.txt").string();
-    const std::string cmd =
-        std::string(KINSIM_BINARY) + " " + sub + " " + args + " >/dev/null 2>" + err;
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = kinsim::testing::slurp(err);
-    return r;
+  KinsimRun run(const std::string& sub, const std::string& args) {
+    return kinsim::testing::run_kinsim(sub + " " + args);
   }
 
   /// Frames 0 and 1 of the default scene (noise on): the ball has rolled 3.3 cm.
   void render_two_frames() {
-    const Result r = run("render", "--frames 2 --no-preview --out " + (dir_ / "seq").string());
+    const KinsimRun r = run("render", "--frames 2 --no-preview --out " + (dir_ / "seq").string());
     ASSERT_EQ(r.code, 0) << r.err;
   }
   std::string frame(int i) const {
@@ -46,17 +36,14 @@ class MotionCli : public kinsim::testing::ScratchDirTest {
   std::string out() const { return (dir_ / "motion").string(); }
 
   void expect_failure(const std::string& args, const std::string& part) {
-    const Result r = run("motion", args);
-    EXPECT_NE(r.code, 0) << args;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+    kinsim::testing::expect_one_line_error(run("motion", args), args, part);
     EXPECT_FALSE(std::filesystem::exists(out())) << args;
   }
 };
 
 TEST_F(MotionCli, DetectsTheRollingBall) {
   render_two_frames();
-  const Result r = run("motion", frame(0) + " " + frame(1) + " --out " + out() + " --threads 2");
+  const KinsimRun r = run("motion", frame(0) + " " + frame(1) + " --out " + out() + " --threads 2");
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"mask.png", "regions.json", "moving.pcd", "preview.png"})
     EXPECT_TRUE(std::filesystem::exists(dir_ / "motion" / f)) << f;
@@ -111,7 +98,7 @@ TEST_F(MotionCli, RejectsBadInput) {
   expect_failure(frame(0) + " " + (dir_ / "gone.pcd").string() + " --out " + out(), "gone.pcd");
   expect_failure(data + "/bun0.pcd " + frame(1) + " --out " + out(), "not organized");
   // office1.pcd is a real 640x480 Kinect frame; a QVGA render does not match it.
-  const Result q = run(
+  const KinsimRun q = run(
       "render", "--frames 1 --no-preview --sensor kinect-qvga --out " + (dir_ / "qvga").string());
   ASSERT_EQ(q.code, 0) << q.err;
   expect_failure(
@@ -130,7 +117,7 @@ TEST_F(MotionCli, UsesNormalsFromTheFile) {
     const std::string n = (dir_ / ("n" + std::to_string(i) + ".pcd")).string();
     ASSERT_EQ(run("normals", frame(i) + " " + n + " --radius 0.03 --method fast").code, 0);
   }
-  const Result r = run(
+  const KinsimRun r = run(
       "motion", (dir_ / "n0.pcd").string() + " " + (dir_ / "n1.pcd").string() + " --out " + out());
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(dir_ / "motion" / "regions.json");

@@ -12,32 +12,18 @@
 #include <fstream>
 
 #include "core/io/pcd_cloud.hpp"
-#include "tests/support/scratch_dir.hpp"
+#include "tests/support/kinsim_process.hpp"
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string err;
-};
+using kinsim::testing::KinsimRun;
 
 class NormalsCli : public kinsim::testing::ScratchDirTest {
  protected:
-  Result run(const std::string& args) {
-    const std::string err = (dir_ / "stderr.txt").string();
-    const std::string cmd = std::string(KINSIM_BINARY) + " normals " + args + " 2>" + err;
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = kinsim::testing::slurp(err);
-    return r;
-  }
+  KinsimRun run(const std::string& args) { return kinsim::testing::run_kinsim("normals " + args); }
 
   void expect_failure(const std::string& args, const std::string& part) {
-    const Result r = run(args);
-    EXPECT_NE(r.code, 0) << args;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+    kinsim::testing::expect_one_line_error(run(args), args, part);
   }
 
   std::string data(const std::string& name) const {
@@ -59,7 +45,7 @@ TEST_F(NormalsCli, RejectsBadInput) {
 
 TEST_F(NormalsCli, WritesOrganizedPointNormals) {
   for (const char* method : {"exact", "fast"}) {
-    const Result r =
+    const KinsimRun r =
         run(data("office1.pcd") + " " + out() + " --radius 0.02 --threads 2 --method " + method);
     ASSERT_EQ(r.code, 0) << r.err;
     const kinsim::core::PcdCloud c = kinsim::core::read_pcd(out());
@@ -73,7 +59,7 @@ TEST_F(NormalsCli, WritesOrganizedPointNormals) {
 }
 
 TEST_F(NormalsCli, ExactOnUnorganizedCloudUsesBruteForce) {
-  const Result r = run(data("bun0.pcd") + " " + out() + " --radius 0.01");
+  const KinsimRun r = run(data("bun0.pcd") + " " + out() + " --radius 0.01");
   ASSERT_EQ(r.code, 0) << r.err;
   const kinsim::core::PcdCloud c = kinsim::core::read_pcd(out());
   EXPECT_EQ(c.width, 397);

@@ -13,16 +13,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/read_json.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return nlohmann::json::parse(s.str());
-}
+using kinsim::testing::read_json;
 
 TEST(ValidateMotion, TargetsMetAndTheGoldenFiguresReproduced) {
   const fs::path dir =

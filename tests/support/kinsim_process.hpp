@@ -4,11 +4,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "tests/support/scratch_dir.hpp"
 
@@ -36,6 +39,15 @@ inline KinsimRun run_kinsim(const std::string& args) {
   r.err = slurp(err);
   std::filesystem::remove(err);
   return r;
+}
+
+/// The project's rule for bad input: a non-zero exit and exactly one line on stderr that
+/// names the cause (`part`).
+inline void expect_one_line_error(const KinsimRun& r, const std::string& args,
+                                  const std::string& part) {
+  EXPECT_NE(r.code, 0) << args;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
 }
 
 /// Every regular file under `dir`, relative path -> bytes.
