@@ -6,21 +6,17 @@
 
 #include "render/noise/noise_config_json.hpp"
 #include "render/scene/scene_spec.hpp"
+#include "tests/support/scene_text.hpp"
 
 namespace kinsim {
 namespace {
 
 SceneSpec parse(const std::string& yaml) {
-  return parse_scene(yaml, "test.yaml", ".");
+  return testing::parse_scene_text(yaml, ".");
 }
 
 std::string error_of(const std::string& yaml) {
-  try {
-    parse(yaml);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::scene_error_of(yaml, ".");
 }
 
 TEST(NoiseScene, PresetsByName) {

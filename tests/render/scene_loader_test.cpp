@@ -4,22 +4,17 @@
 
 #include "render/scene/default_scene.hpp"
 #include "render/scene/scene_spec.hpp"
+#include "tests/support/scene_text.hpp"
 
 namespace kinsim {
 namespace {
 
 SceneSpec parse(const std::string& yaml) {
-  return parse_scene(yaml, "test.yaml", "/scenes");
+  return testing::parse_scene_text(yaml, "/scenes");
 }
 
-/// The message of the SceneError that parsing `yaml` throws ("" if none).
 std::string error_of(const std::string& yaml) {
-  try {
-    parse(yaml);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::scene_error_of(yaml, "/scenes");
 }
 
 TEST(SceneLoader, ParsesTheDocumentedSchema) {
