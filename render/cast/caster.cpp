@@ -362,6 +362,8 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
     std::uint16_t* const instance_id = frame.instance_id.data();
     Rgb8* const rgb = frame.rgb.data();
     std::uint8_t* const motion_mask = frame.motion.data();
+    const std::uint16_t* const was_id = previous_id;
+    const std::uint8_t* const moved_from = away;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -423,7 +425,7 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
             class_id[i] = tile_class;
             instance_id[i] = tile_instance;
             rgb[i] = tile_rgb;
-            motion_mask[i] = tile_motion | (previous_id ? away[previous_id[i]] : 0);
+            motion_mask[i] = tile_motion | (was_id ? moved_from[was_id[i]] : 0);
           }
         }
         continue;
@@ -432,7 +434,7 @@ void Caster::cast(const SensorModel& sensor, const Eigen::Isometry3d& world_from
         if (!valid[k]) continue;
         const int u = tx * kTile + (k & 3), v = int(ty) * kTile + (k >> 2);
         const std::size_t i = std::size_t(v) * W + u;
-        const std::uint8_t was_here = previous_id ? away[previous_id[i]] : 0;
+        const std::uint8_t was_here = was_id ? moved_from[was_id[i]] : 0;
         if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
           gt_depth[i] = depth[i] = Frame::kInvalid;
           points[i] = normals[i] = nan3;
