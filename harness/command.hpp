@@ -29,5 +29,6 @@ void add_mesh_command(CLI::App& app);
 void add_dataset_command(CLI::App& app);
 void add_motion_command(CLI::App& app);
 void add_validate_motion_command(CLI::App& app);
+void add_golden_command(CLI::App& app);
 
 }  // namespace kinsim::cli

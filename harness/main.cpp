@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   add_dataset_command(app);
   add_motion_command(app);
   add_validate_motion_command(app);
+  add_golden_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

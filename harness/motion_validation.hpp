@@ -7,8 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/motion/motion_detection.hpp"
 #include "core/normals/normal_estimation.hpp"
+#include "harness/motion_options.hpp"
 #include "render/frame/frame.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 
@@ -53,5 +56,14 @@ using MotionFrameSink = std::function<void(const Frame& frame, const core::Norma
 /// Renders the renderer's sequence and runs normals and motion detection on every frame.
 MotionValidation validate_motion(SequenceRenderer& renderer, const MotionValidationOptions& options,
                                  const MotionFrameSink& sink = {});
+
+/// `kinsim validate-motion`'s run: `spec` rendered with the detector and normals of `cli`.
+MotionValidation validate_motion(const SceneSpec& spec, const MotionCliOptions& cli, int threads,
+                                 const MotionFrameSink& sink = {});
+
+/// report.json of `kinsim validate-motion` (and golden/motion_detection.json): the criteria
+/// (precision >= 0.95, recall >= 0.90), definitions, parameters and the counts of every pair.
+nlohmann::json motion_validation_report(const MotionValidation& validation,
+                                        const MotionCliOptions& cli);
 
 }  // namespace kinsim::cli

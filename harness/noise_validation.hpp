@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "render/noise/noise_config.hpp"
 #include "render/sensor/sensor_model.hpp"
 
@@ -89,5 +91,9 @@ struct NoiseValidation {
 
 /// Runs every target (a few seconds).
 NoiseValidation validate_noise(int threads);
+
+/// report.json of `kinsim validate-noise` (and golden/noise_validation.json): every criterion,
+/// the per-target figures and the noise parameters.
+nlohmann::json noise_validation_report(const NoiseValidation& validation);
 
 }  // namespace kinsim::cli

@@ -50,7 +50,9 @@ json figures_json(const MotionFrameFigures& f) {
           {"regions", f.regions}};
 }
 
-json report_json(const MotionValidation& v, const MotionCliOptions& o) {
+}  // namespace
+
+nlohmann::json motion_validation_report(const MotionValidation& v, const MotionCliOptions& o) {
   const bool precision_ok = v.precision() >= kMinPrecision;
   const bool recall_ok = v.recall() >= kMinRecall;
   json j;
@@ -91,15 +93,22 @@ json report_json(const MotionValidation& v, const MotionCliOptions& o) {
   return j;
 }
 
+MotionValidation validate_motion(const SceneSpec& spec, const MotionCliOptions& cli, int threads,
+                                 const MotionFrameSink& sink) {
+  MotionValidationOptions options;
+  options.motion = cli.motion;
+  options.normals = cli.normal_options(threads);
+  options.threads = threads;
+  SequenceRenderer renderer(spec, RenderOptions{threads});
+  return validate_motion(renderer, options, sink);
+}
+
+namespace {
+
 void run_validate_motion(const ValidateMotionArgs& a) {
   a.options.validate();
   if (a.threads < 0) throw UsageError("--threads must be >= 0");
   const SceneSpec spec = a.scene.load();
-  MotionValidationOptions options;
-  options.motion = a.options.motion;
-  options.normals = a.options.normal_options(a.threads);
-  options.threads = a.threads;
-  SequenceRenderer renderer(spec, RenderOptions{a.threads});
   const std::filesystem::path dir(a.out);
   const float near = float(spec.sensor.min_range), far = float(spec.sensor.max_range);
   MotionFrameSink sink;
@@ -114,9 +123,9 @@ void run_validate_motion(const ValidateMotionArgs& a) {
           motion_truth_picture(f.depth, d->mask, f.motion, f.width(), f.height(), near, far);
       write_png_rgb8(dir / "detected" / name, p.width, p.height, p.rgb.data());
     };
-  const MotionValidation v = validate_motion(renderer, options, sink);
+  const MotionValidation v = validate_motion(spec, a.options, a.threads, sink);
 
-  const json report = report_json(v, a.options);
+  const json report = motion_validation_report(v, a.options);
   const std::string text = report.dump(2) + "\n";
   write_file_atomic(dir / "report.json", text);
   if (!a.golden.empty()) write_file_atomic(a.golden, text);

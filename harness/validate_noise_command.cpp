@@ -36,83 +36,6 @@ json num(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
-json report_json(const NoiseValidation& r) {
-  json j;
-  j["all_criteria_met"] = r.all_passed();
-  int passed = 0;
-  json criteria = json::array();
-  for (const NoiseCriterion& c : r.criteria) {
-    passed += c.passed;
-    criteria.push_back({{"group", c.group},
-                        {"name", c.name},
-                        {"unit", c.unit},
-                        {"measured", num(c.measured)},
-                        {"expected", num(c.expected)},
-                        {"tolerance", c.tolerance},
-                        {"relative", c.relative},
-                        {"passed", c.passed}});
-  }
-  j["criteria_passed"] = passed;
-  j["criteria_total"] = r.criteria.size();
-  j["criteria"] = criteria;
-  j["sensor"] = {{"name", r.sensor.name},
-                 {"width", r.sensor.width},
-                 {"fx", r.sensor.fx},
-                 {"baseline", r.sensor.baseline}};
-  j["fb_px_m"] = r.fb;
-  j["noise"] = noise_config_json(r.noise);
-  json planes = json::array();
-  for (const PlaneMeasurement& m : r.planes)
-    planes.push_back({{"sensor", m.sensor},
-                      {"z_m", m.z},
-                      {"pixels", m.pixels},
-                      {"sigma_axial_m", num(m.sigma_axial)},
-                      {"sigma_nguyen_m", num(m.sigma_nguyen)},
-                      {"sigma_total_m", num(m.sigma_total)},
-                      {"sigma_total_expected_m", num(m.sigma_total_expected)},
-                      {"valid_fraction", num(m.valid_fraction)},
-                      {"levels", m.levels},
-                      {"spacing_lattice_m", num(m.spacing_lattice)},
-                      {"spacing_reported_m", num(m.spacing_reported)},
-                      {"step_formula_m", num(m.step_formula)},
-                      {"step_khoshelham_m", num(m.step_khoshelham)}});
-  j["planes"] = planes;
-  json tilts = json::array();
-  for (const TiltMeasurement& m : r.tilts)
-    tilts.push_back({{"angle_deg", m.angle_deg},
-                     {"pixels", m.pixels},
-                     {"valid", m.valid},
-                     {"sigma_axial_m", num(m.sigma_axial)},
-                     {"sigma_expected_m", num(m.sigma_expected)},
-                     {"sigma_nominal_m", num(m.sigma_nominal)},
-                     {"sigma_total_m", num(m.sigma_total)},
-                     {"sigma_total_expected_m", num(m.sigma_total_expected)},
-                     {"dropout_fraction", num(m.dropout_fraction)}});
-  j["tilted_planes"] = tilts;
-  json shadows = json::array();
-  for (const ShadowMeasurement& m : r.shadows)
-    shadows.push_back({{"sensor", m.sensor},
-                       {"expected_px", m.expected_px},
-                       {"rows", m.rows},
-                       {"left_px", num(m.left_px)},
-                       {"right_px", num(m.right_px)},
-                       {"left_all_stages_px", num(m.left_full_px)},
-                       {"right_all_stages_px", num(m.right_full_px)}});
-  j["shadow_band"] = shadows;
-  json real = json::array();
-  for (const RealLevelBin& b : r.real_levels)
-    real.push_back({{"z_lo_m", b.z_lo},
-                    {"z_hi_m", b.z_hi},
-                    {"z_median_m", b.z_median},
-                    {"pixels", b.pixels},
-                    {"levels", b.levels},
-                    {"spacing_m", num(b.spacing)},
-                    {"step_formula_m", num(b.step_formula)},
-                    {"implied_fb_px_m", num(b.implied_fb)}});
-  j["real_kinect"] = {{"file", "../shared/data/pcl/office1.pcd"}, {"bins", real}};
-  return j;
-}
-
 std::string mm(double m, int digits = 2) {
   if (!std::isfinite(m)) return "-";
   char buf[32];
@@ -357,7 +280,7 @@ void run_validate(const ValidateArgs& a) {
   const NoiseValidation r = validate_noise(a.threads);
   const double seconds = sw.seconds();
   const std::filesystem::path dir(a.out);
-  const std::string json_text = report_json(r).dump(2) + "\n";
+  const std::string json_text = noise_validation_report(r).dump(2) + "\n";
   write_file_atomic(dir / "report.json", json_text);
   write_file_atomic(dir / "report.md", report_md(r, seconds));
   write_plots(r, dir);
@@ -373,6 +296,84 @@ void run_validate(const ValidateArgs& a) {
 }
 
 }  // namespace
+
+nlohmann::json noise_validation_report(const NoiseValidation& r) {
+  using nlohmann::json;
+  json j;
+  j["all_criteria_met"] = r.all_passed();
+  int passed = 0;
+  json criteria = json::array();
+  for (const NoiseCriterion& c : r.criteria) {
+    passed += c.passed;
+    criteria.push_back({{"group", c.group},
+                        {"name", c.name},
+                        {"unit", c.unit},
+                        {"measured", num(c.measured)},
+                        {"expected", num(c.expected)},
+                        {"tolerance", c.tolerance},
+                        {"relative", c.relative},
+                        {"passed", c.passed}});
+  }
+  j["criteria_passed"] = passed;
+  j["criteria_total"] = r.criteria.size();
+  j["criteria"] = criteria;
+  j["sensor"] = {{"name", r.sensor.name},
+                 {"width", r.sensor.width},
+                 {"fx", r.sensor.fx},
+                 {"baseline", r.sensor.baseline}};
+  j["fb_px_m"] = r.fb;
+  j["noise"] = noise_config_json(r.noise);
+  json planes = json::array();
+  for (const PlaneMeasurement& m : r.planes)
+    planes.push_back({{"sensor", m.sensor},
+                      {"z_m", m.z},
+                      {"pixels", m.pixels},
+                      {"sigma_axial_m", num(m.sigma_axial)},
+                      {"sigma_nguyen_m", num(m.sigma_nguyen)},
+                      {"sigma_total_m", num(m.sigma_total)},
+                      {"sigma_total_expected_m", num(m.sigma_total_expected)},
+                      {"valid_fraction", num(m.valid_fraction)},
+                      {"levels", m.levels},
+                      {"spacing_lattice_m", num(m.spacing_lattice)},
+                      {"spacing_reported_m", num(m.spacing_reported)},
+                      {"step_formula_m", num(m.step_formula)},
+                      {"step_khoshelham_m", num(m.step_khoshelham)}});
+  j["planes"] = planes;
+  json tilts = json::array();
+  for (const TiltMeasurement& m : r.tilts)
+    tilts.push_back({{"angle_deg", m.angle_deg},
+                     {"pixels", m.pixels},
+                     {"valid", m.valid},
+                     {"sigma_axial_m", num(m.sigma_axial)},
+                     {"sigma_expected_m", num(m.sigma_expected)},
+                     {"sigma_nominal_m", num(m.sigma_nominal)},
+                     {"sigma_total_m", num(m.sigma_total)},
+                     {"sigma_total_expected_m", num(m.sigma_total_expected)},
+                     {"dropout_fraction", num(m.dropout_fraction)}});
+  j["tilted_planes"] = tilts;
+  json shadows = json::array();
+  for (const ShadowMeasurement& m : r.shadows)
+    shadows.push_back({{"sensor", m.sensor},
+                       {"expected_px", m.expected_px},
+                       {"rows", m.rows},
+                       {"left_px", num(m.left_px)},
+                       {"right_px", num(m.right_px)},
+                       {"left_all_stages_px", num(m.left_full_px)},
+                       {"right_all_stages_px", num(m.right_full_px)}});
+  j["shadow_band"] = shadows;
+  json real = json::array();
+  for (const RealLevelBin& b : r.real_levels)
+    real.push_back({{"z_lo_m", b.z_lo},
+                    {"z_hi_m", b.z_hi},
+                    {"z_median_m", b.z_median},
+                    {"pixels", b.pixels},
+                    {"levels", b.levels},
+                    {"spacing_m", num(b.spacing)},
+                    {"step_formula_m", num(b.step_formula)},
+                    {"implied_fb_px_m", num(b.implied_fb)}});
+  j["real_kinect"] = {{"file", "../shared/data/pcl/office1.pcd"}, {"bins", real}};
+  return j;
+}
 
 void add_validate_noise_command(CLI::App& app) {
   auto a = std::make_shared<ValidateArgs>();

@@ -30,7 +30,13 @@ if(TARGET kinsim_core_tests)
 endif()
 if(TARGET kinsim_harness_tests)
   add_dependencies(kinsim_harness_tests kinsim)
+  # The golden comparison rules are plain JSON code: tested in-process.
+  target_sources(kinsim_harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/harness/golden_compare.cpp)
 endif()
+# The fast golden cases (< 30 s); `kinsim golden check` without --fast runs the full set.
+add_test(NAME golden_check_fast
+  COMMAND $<TARGET_FILE:kinsim> golden check --fast --golden-dir ${PROJECT_SOURCE_DIR}/golden)
+set_tests_properties(golden_check_fast PROPERTIES TIMEOUT 120 LABELS golden)
 kinsim_test_folder(kinsim_noise_tests noise kinsim::render)
 if(TARGET kinsim_noise_tests)
   add_dependencies(kinsim_noise_tests kinsim)
