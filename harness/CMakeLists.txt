@@ -24,3 +24,8 @@ endforeach()
 set_source_files_properties(pcl_baseline.cpp PROPERTIES COMPILE_OPTIONS "${KINSIM_PCL_FLAGS}")
 target_link_libraries(kinsim PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_FEATURES_LIBRARIES}
   ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_IO_LIBRARIES})
+
+# The build type reaches the benchmark's machine record only (one file, so changing it rebuilds
+# that file alone).
+set_source_files_properties(bench_machine.cpp PROPERTIES COMPILE_DEFINITIONS
+  KINSIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

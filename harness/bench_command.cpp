@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "harness/bench.hpp"
+#include "harness/bench_suite.hpp"
 #include "harness/command.hpp"
 #include "render/io/atomic_file.hpp"
 
@@ -14,12 +15,18 @@ void add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   auto core = std::make_shared<CoreBenchOptions>();
   auto suite = std::make_shared<std::string>("render");
+  auto all = std::make_shared<BenchAllOptions>();
+  auto out = std::make_shared<std::string>("out/bench");
   CLI::App* cmd =
       app.add_subcommand("bench", "Benchmarks (medians; ratios measured in the same run)");
   cmd->add_option("suite", *suite,
                   "Suite: render (the virtual Kinect), core (vs PCL 1.13; motion detection "
-                  "included) or motion (motion detection alone)")
-      ->check(CLI::IsMember({"render", "core", "motion"}));
+                  "included), motion (motion detection alone) or all (every suite, with "
+                  "DIR/bench.json, report.html and report.md)")
+      ->check(CLI::IsMember({"render", "core", "motion", "all"}));
+  cmd->add_option("--out", *out, "all: folder for bench.json, report.html, report.md, plots");
+  cmd->add_flag("--quick", all->quick,
+                "all: fewer frames, radii and repeats (the whole run in about a minute)");
   cmd->add_option("--scene", o->scene.scene, "Scene YAML (default: the built-in default scene)");
   cmd->add_option("--sensor", o->sensor, "kinect-vga or kinect-qvga (default: both)");
   cmd->add_option("--threads", o->threads, "Threads (0 = all cores)");
@@ -42,7 +49,15 @@ void add_bench_command(CLI::App& app) {
                   "core: timed runs of the slow PCL baselines (median)")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--plots", core->plots, "core: directory for SVG plots of time vs radius");
-  cmd->callback([o, core, suite] {
+  cmd->callback([o, core, suite, all, out] {
+    if (*suite == "all") {
+      all->out = *out;
+      all->threads = o->threads;
+      all->scene = o->scene;
+      const nlohmann::json bench = bench_all(*all);
+      if (!o->json.empty()) write_file_atomic(o->json, bench.dump(2) + "\n");
+      return;
+    }
     nlohmann::json result;
     if (*suite == "core") {
       core->scene.scene = o->scene.scene;
