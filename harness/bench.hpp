@@ -43,5 +43,9 @@ nlohmann::json bench_core(const CoreBenchOptions& options);
 /// {"kinect-vga": {"ms_per_frame", "normals_ms_per_frame", ...}, "kinect-qvga": {...}}: median
 /// motion detection time per frame pair of the default sequence; normals are not in the time.
 nlohmann::json bench_motion(const BenchOptions& options);
+/// {"kinect-vga": {"render_ms", "noise_ms", "normals_ms", "motion_ms", "pfh_ms",
+/// "classify_ms", "fps_perception", ...}, "kinect-qvga": {...}}: the online moving-shape
+/// system's stages per frame, medians over the moving-ball sequence (--frames frames).
+nlohmann::json bench_pipeline(const BenchOptions& options);
 
 }  // namespace kinsim::cli

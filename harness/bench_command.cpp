@@ -18,8 +18,9 @@ void add_bench_command(CLI::App& app) {
       app.add_subcommand("bench", "Benchmarks (medians; ratios measured in the same run)");
   cmd->add_option("suite", *suite,
                   "Suite: render (the virtual Kinect), core (vs PCL 1.13; motion detection "
-                  "included) or motion (motion detection alone)")
-      ->check(CLI::IsMember({"render", "core", "motion"}));
+                  "included), motion (motion detection alone) or pipeline (the online "
+                  "moving-shape system's stages)")
+      ->check(CLI::IsMember({"render", "core", "motion", "pipeline"}));
   cmd->add_option("--scene", o->scene.scene, "Scene YAML (default: the built-in default scene)");
   cmd->add_option("--sensor", o->sensor, "kinect-vga or kinect-qvga (default: both)");
   cmd->add_option("--threads", o->threads, "Threads (0 = all cores)");
@@ -62,6 +63,7 @@ void add_bench_command(CLI::App& app) {
     }
     if (*suite == "render") result["render"] = bench_render(*o);
     if (*suite == "motion") result["motion"] = bench_motion(*o);
+    if (*suite == "pipeline") result["pipeline"] = bench_pipeline(*o);
     if (!o->json.empty()) write_file_atomic(o->json, result.dump(2) + "\n");
   });
 }

@@ -1,15 +1,21 @@
 /// kinsim demo: the default scene rendered into a folder a person can browse.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
+#include "common/parallel.hpp"
 #include "common/stopwatch.hpp"
 #include "harness/command.hpp"
+#include "harness/label_font.hpp"
 #include "harness/motion_options.hpp"
 #include "harness/motion_pictures.hpp"
 #include "harness/motion_validation.hpp"
+#include "harness/online_run.hpp"
 #include "harness/scene_options.hpp"
+#include "harness/shape_classifiers.hpp"
+#include "harness/shape_truth.hpp"
 #include "render/io/png_io.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 #include "render/sequence/sequence_writer.hpp"
@@ -73,6 +79,62 @@ void run_demo(const DemoArgs& a) {
               v.precision(), v.recall(), int(v.pairs.size()), sw.seconds());
 }
 
+/// The online moving-shape system on the default sequence: each frame's depth and colour with
+/// the moving region boxed and named, into out/demo/online/.
+void run_online_demo(const DemoArgs& a) {
+  Stopwatch sw;
+  const recognition::OnlinePipelineOptions options = default_online_options(a.threads);
+  const recognition::SvmClassifier svm = train_online_classifier(options, a.threads, true);
+  const double training_s = sw.seconds();
+  SceneOptions scene;  // the default sequence at QVGA, the online system's target resolution
+  scene.sensor = "kinect-qvga";
+  const SceneSpec spec = scene.load();
+  const std::vector<std::string>& names = shape_class_names();
+  const int sphere = int(std::find(names.begin(), names.end(), "sphere") - names.begin());
+  const std::filesystem::path out = std::filesystem::path(a.out) / "online";
+  std::filesystem::create_directories(out);
+  const OnlineRun run = run_online_sequence(
+      spec, sphere, svm, int(names.size()), options,
+      [&](const Frame& f, const recognition::OnlinePipeline& pipeline) {
+        Picture depth = depth_picture(f.depth, f.sensor);
+        Picture colour{f.width(), f.height(), {}};
+        colour.rgb.resize(f.size() * 3);
+        for (std::size_t i = 0; i < f.size(); ++i)
+          colour.rgb[3 * i] = f.rgb[i][0], colour.rgb[3 * i + 1] = f.rgb[i][1],
+                         colour.rgb[3 * i + 2] = f.rgb[i][2];
+        const recognition::OnlineDetection& d = pipeline.detection();
+        const int scale = f.width() >= 640 ? 2 : 1;
+        for (Picture* p : {&depth, &colour}) {
+          if (d.found) {
+            const core::MotionRegion& r = d.region;
+            const Colour yellow{255, 230, 0};
+            draw_box(*p, r.u_min, r.v_min, r.u_max, r.v_max, yellow, scale + 1);
+            char label[64];
+            std::snprintf(label, sizeof label, "%s %.0f%%", names[std::size_t(d.label)].c_str(),
+                          100 * d.share);
+            draw_text(*p, r.u_min, std::max(2 * scale, r.v_min - 10 * scale), label, yellow, scale);
+          }
+          char fps[64];
+          std::snprintf(fps, sizeof fps, "%.0f FPS",
+                        1000 / std::max(1e-3, pipeline.times().total()));
+          draw_text(*p, 4 * scale, 4 * scale, fps, Colour{255, 255, 255}, scale);
+        }
+        const Picture both = side_by_side({depth, colour});
+        write_png_rgb8(out / frame_name(f.index), both.width, both.height, both.rgb.data());
+      });
+  std::vector<double> perception;
+  for (const OnlineFrameTimes& t : run.frames) perception.push_back(t.perception.total());
+  const double ms = median_ms(perception);
+  std::printf(
+      "  online shape recognition (classifier trained in %.1f s): the moving ball named "
+      "'sphere' in %d of %zu frames (found in %d); %.1f fps (%.2f ms median, normals + "
+      "motion + 64 descriptors + SVM, %d threads, %dx%d)\n",
+      training_s, run.correct, run.frames.size(), run.found, 1000 / ms, ms,
+      resolve_threads(a.threads), spec.sensor.width, spec.sensor.height);
+  std::printf("  pictures: %s/000001.png ... (depth | colour, the moving shape boxed and named)\n",
+              out.string().c_str());
+}
+
 }  // namespace
 
 void add_demo_command(CLI::App& app) {
@@ -80,7 +142,10 @@ void add_demo_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("demo", "Render and analyse the default scene into out/demo/");
   cmd->add_option("--out", a->out, "Output folder");
   cmd->add_option("--threads", a->threads, "Threads (0 = all cores)");
-  cmd->callback([a] { run_demo(*a); });
+  cmd->callback([a] {
+    run_demo(*a);
+    run_online_demo(*a);
+  });
 }
 
 }  // namespace kinsim::cli

@@ -39,6 +39,9 @@ struct ExperimentDefinition {
   ExperimentFunction run;
 };
 
+ExperimentResult run_shapes_experiment(const ExperimentOptions& options);
+ExperimentResult run_online_experiment(const ExperimentOptions& options);
+
 /// Every experiment, in the order the help lists them.
 const std::vector<ExperimentDefinition>& experiments();
 const ExperimentDefinition* find_experiment(const std::string& name);

@@ -15,6 +15,8 @@ namespace kinsim::cli {
 
 const std::vector<ExperimentDefinition>& experiments() {
   static const std::vector<ExperimentDefinition> table = {
+      {"shapes", "per-point primitive shape classes: k-means on PFH vs SVM", run_shapes_experiment},
+      {"online", "the moving-shape system end to end: fps and classification rate", run_online_experiment},
   };
   return table;
 }

@@ -1,0 +1,85 @@
+#include "harness/shape_classifiers.hpp"
+
+#include "harness/shape_truth.hpp"
+
+namespace kinsim::cli {
+
+ShapeSamples balance_classes(const ShapeSamples& samples, int classes, int per_class) {
+  std::vector<std::vector<int>> rows(static_cast<std::size_t>(classes));
+  for (std::size_t r = 0; r < samples.labels.size(); ++r)
+    rows[std::size_t(samples.labels[r])].push_back(int(r));
+  std::vector<int> keep;
+  for (const auto& c : rows)
+    for (int r : recognition::spread_sample(c, per_class)) keep.push_back(r);
+  std::sort(keep.begin(), keep.end());
+  ShapeSamples out;
+  out.features = recognition::FeatureRows(samples.features.dims);
+  out.views = samples.views;
+  for (int r : keep) {
+    out.features.push_back(samples.features.row(std::size_t(r)),
+                           samples.features.row(std::size_t(r)) + samples.features.dims);
+    out.labels.push_back(samples.labels[std::size_t(r)]);
+    out.instance.push_back(samples.instance[std::size_t(r)]);
+  }
+  return out;
+}
+
+recognition::SvmClassifier train_shape_svm(const ShapeSamples& train,
+                                           const ShapeTrainingOptions& options) {
+  recognition::SvmTrainingOptions svm;
+  svm.log2_c = options.log2_c;
+  svm.log2_gamma = options.log2_gamma;
+  svm.folds = options.folds;
+  svm.seed = options.seed;
+  svm.threads = options.threads;
+  return recognition::SvmClassifier::train(train.features, train.labels, svm);
+}
+
+recognition::ClusterClassifier train_shape_clusters(const ShapeSamples& train,
+                                                    const ShapeTrainingOptions& options) {
+  const recognition::FeatureRows pfh =
+      feature_columns(train.features, 0, std::tuple_size<core::PfhSignature>::value);
+  recognition::KMeansOptions km;
+  km.k = options.clusters;
+  km.seed = options.seed;
+  km.threads = options.threads;
+  return recognition::ClusterClassifier::train(pfh, train.labels, int(shape_class_names().size()),
+                                               km);
+}
+
+std::vector<ShapeInstanceViews> shape_instances(int per_class, std::uint64_t first_seed,
+                                                const std::vector<double>& azimuths_deg,
+                                                const std::vector<double>& distances,
+                                                std::uint64_t noise_seed) {
+  std::vector<ShapeInstanceViews> out;
+  for (std::size_t c = 0; c < shape_class_names().size(); ++c)
+    for (int i = 0; i < per_class; ++i) {
+      ShapeInstanceViews v;
+      v.shape = static_cast<procedural::ShapeClass>(c);
+      v.seed = first_seed + std::uint64_t(i);
+      v.azimuths_deg = azimuths_deg;
+      v.distances = distances;
+      v.noise_seed = noise_seed * 1000003ull + c * 1009ull + v.seed;
+      out.push_back(v);
+    }
+  return out;
+}
+
+recognition::SvmClassifier train_online_classifier(const recognition::OnlinePipelineOptions& o,
+                                                   int threads, bool quick) {
+  ShapeSampleOptions sample_options;
+  sample_options.perception = o;
+  sample_options.threads = threads;
+  const ShapeSamples samples =
+      quick ? render_shape_samples(shape_instances(2, 1, {-20, 20}, {1.3, 1.8}, 77), sample_options)
+            : render_shape_samples(shape_instances(3, 1, {-25, 0, 25}, {1.2, 1.6, 2.0}, 77),
+                                   sample_options);
+  ShapeTrainingOptions t;
+  t.log2_c = {6};
+  t.log2_gamma = {-5};
+  t.threads = threads;
+  return train_shape_svm(
+      balance_classes(samples, int(shape_class_names().size()), quick ? 150 : 300), t);
+}
+
+}  // namespace kinsim::cli

@@ -1,0 +1,51 @@
+#pragma once
+/// The two per-point shape classifiers of `kinsim experiment shapes`, trained on rendered
+/// samples: Bedkowski's k-means on PFH with clusters named by majority, and the stronger RBF
+/// SVM on PFH + FPFH + curvature. The online system uses the SVM.
+
+#include <cstdint>
+#include <vector>
+
+#include "harness/shape_samples.hpp"
+#include "recognition/local/cluster_classifier.hpp"
+#include "recognition/svm/svm_classifier.hpp"
+
+namespace kinsim::cli {
+
+struct ShapeTrainingOptions {
+  /// Training rows kept per class (evenly spread): planes are plentiful (every plate and cap
+  /// shows them), and libsvm's training time grows with the square of the rows.
+  int rows_per_class = 400;
+  /// Cross-validated grid of the SVM (features scaled to [0, 1]; 164 dimensions put the
+  /// usual 1 / dims gamma at 2^-7).
+  std::vector<double> log2_c{3, 6, 9};
+  std::vector<double> log2_gamma{-7, -5, -3};
+  int folds = 3;
+  int clusters = 14;  ///< k of the k-means (two per class)
+  std::uint64_t seed = 1;
+  int threads = 0;
+};
+
+/// The same samples with at most `per_class` rows of each label, evenly spread.
+ShapeSamples balance_classes(const ShapeSamples& samples, int classes, int per_class);
+
+recognition::SvmClassifier train_shape_svm(const ShapeSamples& train,
+                                           const ShapeTrainingOptions& options);
+/// k-means on the PFH columns of the combined features.
+recognition::ClusterClassifier train_shape_clusters(const ShapeSamples& train,
+                                                    const ShapeTrainingOptions& options);
+
+/// Instances of every class, seeds first_seed.., each seen from the given views.
+std::vector<ShapeInstanceViews> shape_instances(int per_class, std::uint64_t first_seed,
+                                                const std::vector<double>& azimuths_deg,
+                                                const std::vector<double>& distances,
+                                                std::uint64_t noise_seed);
+
+/// The classifier the online system and the demo use: trained on a few instances of every
+/// class (seeds 1..3, three views at 1.2-2.0 m, QVGA), no cross-validation (C = 2^6,
+/// gamma = 2^-5), in a few seconds on two cores. `quick` (the demo): two instances per class,
+/// two views each, 150 rows per class.
+recognition::SvmClassifier train_online_classifier(const recognition::OnlinePipelineOptions& o,
+                                                   int threads, bool quick = false);
+
+}  // namespace kinsim::cli
