@@ -21,9 +21,10 @@ void add_bench_command(CLI::App& app) {
       app.add_subcommand("bench", "Benchmarks (medians; ratios measured in the same run)");
   cmd->add_option("suite", *suite,
                   "Suite: render (the virtual Kinect), core (vs PCL 1.13; motion detection "
-                  "included), motion (motion detection alone) or all (every suite, with "
-                  "DIR/bench.json, report.html and report.md)")
-      ->check(CLI::IsMember({"render", "core", "motion", "all"}));
+                  "included), motion (motion detection alone), pipeline (the online "
+                  "moving-shape system's stages) or all (every suite, with DIR/bench.json, "
+                  "report.html and report.md)")
+      ->check(CLI::IsMember({"render", "core", "motion", "pipeline", "all"}));
   cmd->add_option("--out", *out, "all: folder for bench.json, report.html, report.md, plots");
   cmd->add_flag("--quick", all->quick,
                 "all: fewer frames, radii and repeats (the whole run in about a minute)");
@@ -77,6 +78,7 @@ void add_bench_command(CLI::App& app) {
     }
     if (*suite == "render") result["render"] = bench_render(*o);
     if (*suite == "motion") result["motion"] = bench_motion(*o);
+    if (*suite == "pipeline") result["pipeline"] = bench_pipeline(*o);
     if (!o->json.empty()) write_file_atomic(o->json, result.dump(2) + "\n");
   });
 }

@@ -40,8 +40,8 @@ struct BenchSuite {
   std::function<std::vector<std::string>(const nlohmann::json& result)> plots;
 };
 
-/// The suites `bench all` runs, in order: render, core, motion. A new suite (the online
-/// system's per-stage `pipeline` timings) joins with one entry in bench_suites.cpp.
+/// The suites `bench all` runs, in order: render, core, motion, pipeline. A new suite joins
+/// with one entry in bench_suites.cpp.
 const std::vector<BenchSuite>& bench_suites();
 
 /// CPU model, cores, memory, OS, compiler, build type, SIMD level in use, kinsim version, git

@@ -107,6 +107,29 @@ std::vector<ReportTable> motion_tables(const json& r) {
   return {t};
 }
 
+json pipeline_suite(const BenchAllOptions& a) {
+  BenchOptions o;
+  o.scene = a.scene;
+  o.threads = a.threads;
+  o.frames = a.quick ? 5 : 20;
+  return bench_pipeline(o);
+}
+
+std::vector<ReportTable> pipeline_tables(const json& r) {
+  ReportTable t{"Online system per frame (medians, ms): render, noise, then perception",
+                {"sensor", "render", "noise", "normals", "motion", "descriptors", "classify",
+                 "perception", "fps (perception)", "fps (with render)"},
+                {}};
+  for (auto it = r.begin(); it != r.end(); ++it) {
+    const json& v = it.value();
+    t.rows.push_back({it.key(), fmt(v["render_ms"]), fmt(v["noise_ms"]), fmt(v["normals_ms"]),
+                      fmt(v["motion_ms"]), fmt(v["pfh_ms"]), fmt(v["classify_ms"]),
+                      fmt(v["perception_ms"]), fmt(v["fps_perception"], "%.1f"),
+                      fmt(v["fps_with_render"], "%.1f")});
+  }
+  return {t};
+}
+
 }  // namespace
 
 const std::vector<BenchSuite>& bench_suites() {
@@ -117,7 +140,8 @@ const std::vector<BenchSuite>& bench_suites() {
        core_tables, core_plots},
       {"motion", "motion detection between consecutive frames of the default sequence",
        motion_suite, motion_tables, nullptr},
-      // {"pipeline", ...}: the online system's per-stage timings join here.
+      {"pipeline", "the online moving-shape system's stages per frame (render to class)",
+       pipeline_suite, pipeline_tables, nullptr},
   };
   return suites;
 }
