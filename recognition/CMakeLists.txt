@@ -12,6 +12,20 @@ find_library(KINSIM_LIBSVM_LIBRARY svm REQUIRED)
 target_include_directories(kinsim_recognition SYSTEM PRIVATE ${KINSIM_LIBSVM_INCLUDE_DIR})
 target_link_libraries(kinsim_recognition PUBLIC kinsim::core kinsim::common Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:kinsim_warnings> TBB::tbb ${KINSIM_LIBSVM_LIBRARY})
+# PCL's plane RANSAC and Euclidean clustering reach segmentation/segmentation.cpp alone, as system
+# headers; its libraries link privately.
+find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus search kdtree segmentation)
+set(KINSIM_RECOGNITION_PCL_FLAGS ${PCL_DEFINITIONS})
+foreach(dir ${PCL_INCLUDE_DIRS})
+  if(NOT dir STREQUAL "/usr/include")
+    list(APPEND KINSIM_RECOGNITION_PCL_FLAGS "-isystem${dir}")
+  endif()
+endforeach()
+set_source_files_properties(segmentation/segmentation.cpp PROPERTIES
+  COMPILE_OPTIONS "${KINSIM_RECOGNITION_PCL_FLAGS}")
+target_link_libraries(kinsim_recognition PRIVATE ${PCL_COMMON_LIBRARIES}
+  ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
+  ${PCL_SEGMENTATION_LIBRARIES})
 install(TARGETS kinsim_recognition EXPORT kinsimTargets)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/recognition
   FILES_MATCHING PATTERN "*.hpp")

@@ -33,6 +33,10 @@ if(TARGET kinsim_harness_tests)
 endif()
 kinsim_test_folder(kinsim_recognition_tests recognition kinsim::recognition
   nlohmann_json::nlohmann_json)
+# Segmentation and recognition are tested on frames the renderer makes.
+if(TARGET kinsim_recognition_tests)
+  target_link_libraries(kinsim_recognition_tests PRIVATE kinsim::render)
+endif()
 kinsim_test_folder(kinsim_noise_tests noise kinsim::render)
 if(TARGET kinsim_noise_tests)
   add_dependencies(kinsim_noise_tests kinsim)
