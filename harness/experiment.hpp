@@ -39,6 +39,8 @@ struct ExperimentDefinition {
   ExperimentFunction run;
 };
 
+ExperimentResult run_tabletop_experiment(const ExperimentOptions& options);
+
 /// Every experiment, in the order the help lists them.
 const std::vector<ExperimentDefinition>& experiments();
 const ExperimentDefinition* find_experiment(const std::string& name);

@@ -15,6 +15,7 @@ namespace kinsim::cli {
 
 const std::vector<ExperimentDefinition>& experiments() {
   static const std::vector<ExperimentDefinition> table = {
+      {"tabletop", "KTH: CVFH on CAD views, cluttered tables, method A vs B", run_tabletop_experiment},
   };
   return table;
 }

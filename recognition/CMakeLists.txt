@@ -26,6 +26,10 @@ set_source_files_properties(segmentation/segmentation.cpp PROPERTIES
 target_link_libraries(kinsim_recognition PRIVATE ${PCL_COMMON_LIBRARIES}
   ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
   ${PCL_SEGMENTATION_LIBRARIES})
+# The CVFH recognizer's exact kd-tree: FLANN, header-only, as the core finds it (with LZ4 for
+# FLANN's index serialization).
+target_include_directories(kinsim_recognition SYSTEM PRIVATE ${KINSIM_FLANN_INCLUDE_DIR})
+target_link_libraries(kinsim_recognition PRIVATE ${KINSIM_LZ4_LIBRARY})
 install(TARGETS kinsim_recognition EXPORT kinsimTargets)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/recognition
   FILES_MATCHING PATTERN "*.hpp")

@@ -5,14 +5,18 @@
 #include "meshes/procedural/furniture_bookshelf.hpp"
 #include "meshes/procedural/furniture_chair.hpp"
 #include "meshes/procedural/furniture_table.hpp"
+#include "meshes/procedural/household_objects.hpp"
 #include "meshes/procedural/shape_classes.hpp"
 
 namespace kinsim::procedural {
 
 const std::vector<std::string>& generator_names() {
-  static const std::vector<std::string> names = {"chair",  "table", "bookshelf", "plane",
-                                                 "corner", "edge",  "cylinder",  "sphere",
-                                                 "cone",   "torus"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"chair",  "table",    "bookshelf", "plane", "corner",
+                                  "edge",   "cylinder", "sphere",    "cone",  "torus"};
+    for (const std::string_view h : household_object_names()) n.emplace_back(h);
+    return n;
+  }();
   return names;
 }
 
@@ -25,6 +29,7 @@ bool has_generator(std::string_view name) {
 Model generate_model(std::string_view name, std::uint64_t seed) {
   ShapeClass shape;
   if (shape_class_from_name(name, &shape)) return build_shape(shape, seed);
+  if (is_household_object(name)) return build_household_object(name, seed);
   ModelPart part;
   if (name == "chair")
     part.mesh = build_chair(draw_chair(seed));

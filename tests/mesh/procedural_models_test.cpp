@@ -187,5 +187,24 @@ TEST(ProceduralModels, UnknownGeneratorIsNamed) {
   }
 }
 
+TEST(ProceduralModels, HouseholdObjectsHaveRealDimensions) {
+  for (std::uint64_t seed = 0; seed < kSeeds; ++seed) {
+    const Eigen::Vector3f mug = bounds(generate_model("mug", seed)).size();
+    EXPECT_GE(mug.z(), 0.08f - 1e-4f) << seed;  // 8-11 cm tall
+    EXPECT_LE(mug.z(), 0.11f + 1e-4f) << seed;
+    EXPECT_GT(mug.x(), mug.y()) << seed;  // the handle sticks out along +x
+    const Eigen::Vector3f bowl = bounds(generate_model("bowl", seed)).size();
+    EXPECT_GE(bowl.x(), 0.14f - 1e-3f) << seed;  // 14-18 cm across, 5-7 cm deep
+    EXPECT_LE(bowl.x(), 0.18f + 1e-3f) << seed;
+    EXPECT_LE(bowl.z(), 0.07f + 1e-4f) << seed;
+    const Eigen::Vector3f bottle = bounds(generate_model("bottle", seed)).size();
+    EXPECT_GE(bottle.z(), 0.21f) << seed;  // body 14-20 + shoulder 3-5 + neck 4-6 cm
+    EXPECT_LE(bottle.z(), 0.31f) << seed;
+    const Eigen::Vector3f can = bounds(generate_model("can", seed)).size();
+    EXPECT_GE(can.z(), 0.10f - 1e-4f) << seed;
+    EXPECT_LE(can.z(), 0.15f + 1e-4f) << seed;
+  }
+}
+
 }  // namespace
 }  // namespace kinsim::procedural

@@ -1,0 +1,361 @@
+// `kinsim experiment tabletop` (KTH §5.2): CVFH recognition of household objects trained on
+// rendered CAD views alone, tested on noisy sequences of a table seen by a slowly moving
+// Kinect, with distractors and occlusion; single-frame decisions (method A) against decisions
+// that must hold in 4 of 5 consecutive frames (method B).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "harness/experiment.hpp"
+#include "harness/svg_plot.hpp"
+#include "harness/tabletop_rig.hpp"
+#include "meshes/procedural/parameter_draw.hpp"
+#include "recognition/cvfh/cluster_cvfh.hpp"
+#include "recognition/cvfh/cvfh_recognizer.hpp"
+#include "recognition/segmentation/segmentation.hpp"
+#include "recognition/temporal/temporal_validation.hpp"
+
+namespace kinsim::cli {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+const std::vector<std::string> kClasses = {"mug", "bowl", "box", "can", "bottle"};
+const std::vector<std::string> kDistractors = {"ball", "funnel", "ring"};
+
+/// Training instances are seeds 1..n; test instances start here, so none is seen in training.
+constexpr std::uint64_t kTestSeedBase = 1000;
+/// View sphere of the CAD views: KTH renders its models all around and from above.
+constexpr double kViewDistance = 1.1;  ///< m, about the table's distance in the test frames
+const std::vector<double> kElevationsDeg = {20, 35, 50, 65};
+
+recognition::SegmentationOptions table_segmentation(int threads) {
+  recognition::SegmentationOptions o;
+  o.objects_on_plane = true;
+  // 1 cm: the table's noise at 1.1 m is about 3 mm (sigma) plus a 3 mm disparity step; what
+  // it cuts off each object's foot the training views drop too.
+  o.plane_distance = 0.01;
+  o.min_cluster_size = 40;
+  o.threads = threads;
+  return o;
+}
+
+/// The points of a view of the object alone, less its lowest plane_distance (the part of an
+/// object a table segmentation removes with the table).
+std::vector<std::uint32_t> object_pixels(const Frame& f, double foot) {
+  std::vector<std::uint32_t> px;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f.instance_id[i] == 0 || !f.points[i].allFinite()) continue;
+    const Eigen::Vector3d w = f.world_from_camera * f.points[i].cast<double>();
+    if (w.z() > foot) px.push_back(std::uint32_t(i));
+  }
+  return px;
+}
+
+struct Training {
+  recognition::CvfhRecognizer recognizer;
+  std::size_t views = 0, signatures = 0;
+  std::vector<double> held_out_distances;  ///< nearest distances of noisy held-out views
+};
+
+Training train(int instances, int azimuth_step_deg, int threads, bool progress) {
+  Training t;
+  std::vector<recognition::CvfhView> views;
+  recognition::ClusterCvfhOptions cvfh;
+  cvfh.threads = threads;
+  const double foot = table_segmentation(threads).plane_distance;
+  struct HeldOut {
+    std::string label;
+    int instance = 0;
+    std::vector<core::VfhSignature> signatures;
+  };
+  std::vector<HeldOut> held_out;
+  for (const std::string& cls : kClasses)
+    for (int s = 1; s <= instances; ++s) {
+      CadViewRig rig(cls, std::uint64_t(s), threads);
+      for (const double el : kElevationsDeg)
+        for (int az = 0; az < 360; az += azimuth_step_deg) {
+          const Frame& f = rig.render(az * kDeg, el * kDeg, kViewDistance);
+          recognition::CvfhView v;
+          v.label = cls;
+          v.instance = s;
+          v.object_from_camera = rig.object_from_camera().matrix().cast<float>();
+          v.signatures = cluster_cvfh(frame_cloud(f), object_pixels(f, foot), cvfh);
+          if (!v.signatures.empty()) views.push_back(std::move(v));
+        }
+      // Held-out views of the training instance as the recognizer will meet objects: alone on
+      // the table, with the sensor's noise, segmented by the same pipeline. How far they fall
+      // from the database sets the rejection distance without looking at any test object.
+      TableRig table({TableItem{cls, std::uint64_t(s), Eigen::Vector2d::Zero(), 0.0}}, threads);
+      for (int k = 0; k < 9; ++k) {
+        const Frame& f = table.render(k, (40.0 * k + 20.0) * kDeg, std::uint64_t(s) * 7919u);
+        const core::OrganizedCloud cloud = frame_cloud(f);
+        const recognition::Segmentation seg =
+            recognition::segment_objects(cloud, table_segmentation(threads));
+        if (seg.clusters.empty()) continue;
+        HeldOut h;
+        h.label = cls;
+        h.instance = s;
+        h.signatures = cluster_cvfh(cloud, seg.clusters.front().indices, cvfh);
+        if (!h.signatures.empty()) held_out.push_back(std::move(h));
+      }
+      if (progress) std::fprintf(stderr, "tabletop: trained %s %d\n", cls.c_str(), s);
+    }
+  t.views = views.size();
+  for (const auto& v : views) t.signatures += v.signatures.size();
+  // Leave one instance out: each held-out view is matched against the views of the other
+  // instances only, as a test object, never seen in training, will be.
+  for (int s = 1; s <= instances; ++s) {
+    std::vector<recognition::CvfhView> others;
+    for (const auto& v : views)
+      if (v.instance != s) others.push_back(v);
+    recognition::CvfhRecognizer without;
+    without.train(std::move(others));
+    for (const HeldOut& h : held_out)
+      if (h.instance == s) t.held_out_distances.push_back(without.match(h.signatures).distance);
+  }
+  t.recognizer.train(std::move(views));
+  std::sort(t.held_out_distances.begin(), t.held_out_distances.end());
+  return t;
+}
+
+double percentile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return 0;
+  const std::size_t k =
+      std::min(sorted.size() - 1, std::size_t(q * double(sorted.size() - 1) + 0.5));
+  return sorted[k];
+}
+
+/// One scenario's table: which items stand where.
+std::vector<TableItem> scenario_items(const std::string& scenario, std::uint64_t seed) {
+  procedural::ParameterDraw d("tabletop " + scenario, seed);
+  std::vector<TableItem> items;
+  const auto known = [&] { return kClasses[std::size_t(d.integer(0, int(kClasses.size()) - 1))]; };
+  const auto place = [&](const std::string& name, double x, double y) {
+    TableItem it;
+    it.name = name;
+    it.seed = kTestSeedBase + seed * 100 + items.size();
+    it.position = {x + d.uniform(-0.02, 0.02), y + d.uniform(-0.02, 0.02)};
+    it.yaw = d.uniform(0, 2 * kPi);
+    items.push_back(it);
+  };
+  if (scenario == "objects") {  // known objects apart, two rows
+    for (const double y : {-0.3, 0.3}) place(known(), -0.17, y);
+    for (const double y : {-0.42, 0.0, 0.42}) place(known(), 0.17, y);
+  } else if (scenario == "distractors") {  // known objects among unknown ones
+    place(known(), -0.17, -0.3);
+    place(kDistractors[std::size_t(d.integer(0, 2))], -0.17, 0.3);
+    place(known(), 0.17, -0.42);
+    place(kDistractors[std::size_t(d.integer(0, 2))], 0.17, 0.0);
+    place(known(), 0.17, 0.42);
+  } else {  // occlusion: each back object partly behind a front one, 10 cm apart in depth
+    for (const double y : {-0.3, 0.3}) {
+      place(known(), -0.12, y);
+      place(known(), 0.12, y + (y < 0 ? 0.07 : -0.07));
+    }
+  }
+  return items;
+}
+
+bool is_known(const std::string& name) {
+  return std::find(kClasses.begin(), kClasses.end(), name) != kClasses.end();
+}
+
+struct Tally {
+  int frames = 0;
+  int present = 0, correct_a = 0, correct_b = 0;
+  int fp_a = 0, fp_b = 0;
+  std::map<std::string, std::pair<int, int>> per_class;  ///< class -> (correct B, present)
+  /// Single-frame decisions: what each cluster shows ("background" for table, wall or
+  /// fragments) -> what method A called it.
+  std::map<std::string, std::map<std::string, int>> confusion_a;
+  void add(const Tally& o) {
+    for (const auto& [truth, row] : o.confusion_a)
+      for (const auto& [label, n] : row) confusion_a[truth][label] += n;
+    frames += o.frames, present += o.present, correct_a += o.correct_a;
+    correct_b += o.correct_b, fp_a += o.fp_a, fp_b += o.fp_b;
+    for (const auto& [c, v] : o.per_class) {
+      per_class[c].first += v.first;
+      per_class[c].second += v.second;
+    }
+  }
+  double rate_a() const { return present ? double(correct_a) / present : 0; }
+  double rate_b() const { return present ? double(correct_b) / present : 0; }
+  double fpf_a() const { return frames ? double(fp_a) / frames : 0; }
+  double fpf_b() const { return frames ? double(fp_b) / frames : 0; }
+};
+
+/// One sequence: the camera sweeps `sweep` rad around the table over `frames` frames. Both
+/// methods are scored on the frames with a full window behind them (from the window's last
+/// frame on), so they answer for the same frames.
+Tally run_sequence(const std::string& scenario, std::uint64_t seed, int frames,
+                   const recognition::CvfhRecognizer& recognizer, int threads) {
+  const std::vector<TableItem> items = scenario_items(scenario, seed);
+  TableRig rig(items, threads);
+  procedural::ParameterDraw d("tabletop camera " + scenario, seed);
+  const double start = d.uniform(-25, 25) * kDeg, step = d.uniform(0.8, 1.5) * kDeg;
+  const double direction = d.chance(0.5) ? 1.0 : -1.0;
+  recognition::TemporalValidator validator;
+  recognition::ClusterCvfhOptions cvfh;
+  cvfh.threads = threads;
+  const recognition::SegmentationOptions seg = table_segmentation(threads);
+  const int min_visible = seg.min_cluster_size;
+  Tally t;
+  for (int i = 0; i < frames; ++i) {
+    const Frame& f = rig.render(i, start + direction * step * i, seed * 1000003u);
+    const core::OrganizedCloud cloud = frame_cloud(f);
+    const recognition::Segmentation s = recognition::segment_objects(cloud, seg);
+    std::vector<recognition::Observation> obs;
+    std::vector<int> truth;  ///< item index each cluster mostly shows; -1: none
+    for (const recognition::ObjectCluster& c : s.clusters) {
+      std::map<int, int> counts;
+      for (const std::uint32_t px : c.indices) ++counts[f.instance_id[px]];
+      int best = 0, n = 0;
+      for (const auto& [id, k] : counts)
+        if (k > n) best = id, n = k;
+      const int item = best - int(rig.instance_of(0));
+      truth.push_back(item >= 0 && item < int(items.size()) ? item : -1);
+      recognition::Observation o;
+      o.centroid = c.centroid;
+      o.label = recognizer.match(cluster_cvfh(cloud, c.indices, cvfh)).label;
+      obs.push_back(o);
+    }
+    const std::vector<recognition::TrackedDecision> b = validator.update(obs);
+    if (i < 4) continue;  // method B has no full window yet
+    ++t.frames;
+    std::vector<int> visible(items.size(), 0);
+    for (std::size_t px = 0; px < f.size(); ++px) {
+      const int item = int(f.instance_id[px]) - int(rig.instance_of(0));
+      if (item >= 0 && item < int(items.size()) && f.points[px].allFinite())
+        ++visible[std::size_t(item)];
+    }
+    std::vector<char> hit_a(items.size(), 0), hit_b(items.size(), 0);
+    for (std::size_t k = 0; k < obs.size(); ++k) {
+      const std::string truth_label = truth[k] >= 0 ? items[std::size_t(truth[k])].name : "";
+      ++t.confusion_a[truth_label.empty() ? "background" : truth_label][obs[k].label];
+      if (obs[k].label != "unknown") {
+        if (obs[k].label == truth_label)
+          hit_a[std::size_t(truth[k])] = 1;
+        else
+          ++t.fp_a;
+      }
+      if (b[k].accepted) {
+        if (b[k].label == truth_label)
+          hit_b[std::size_t(truth[k])] = 1;
+        else
+          ++t.fp_b;
+      }
+    }
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      if (!is_known(items[k].name) || visible[k] < min_visible) continue;
+      ++t.present;
+      t.correct_a += hit_a[k];
+      t.correct_b += hit_b[k];
+      auto& pc = t.per_class[items[k].name];
+      pc.first += hit_b[k];
+      pc.second += 1;
+    }
+  }
+  return t;
+}
+
+std::string fixed(double v, int digits = 3) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+}  // namespace
+
+ExperimentResult run_tabletop_experiment(const ExperimentOptions& options) {
+  ExperimentResult r;
+  r.name = "tabletop";
+  const int instances = options.full ? 5 : 3;
+  const int azimuth_step = options.full ? 20 : 30;
+  const int sequences = options.full ? 5 : 2;
+  const int frames = options.full ? 20 : 12;
+  Training t = train(instances, azimuth_step, options.threads, options.progress);
+  // The rejection distance: the 95th percentile of the held-out views' nearest distances, so
+  // about 1 in 20 noisy views of a known object is rejected in a single frame.
+  const double reject = percentile(t.held_out_distances, 0.95);
+  t.recognizer.set_reject_distance(reject);
+
+  const std::vector<std::string> scenarios = {"objects", "distractors", "occlusion"};
+  Tally all;
+  nlohmann::json per_scenario = nlohmann::json::object();
+  r.markdown =
+      "CVFH (corrected mode, percent bins, 5 mm voxel grid) nearest neighbour, L1 on a FLANN "
+      "kd-tree, trained on "
+      "noise-free CAD views of " +
+      std::to_string(instances) +
+      " instances per class; tested on unseen instances, Kinect "
+      "noise, QVGA, camera circling the table by about 1 deg a frame.\n\n"
+      "| scenario | frames | objects | rate A | rate B | FP/frame A | FP/frame B |\n"
+      "|---|---|---|---|---|---|---|\n";
+  for (const std::string& sc : scenarios) {
+    Tally s;
+    for (int q = 0; q < sequences; ++q)
+      s.add(
+          run_sequence(sc, options.seed + std::uint64_t(q), frames, t.recognizer, options.threads));
+    if (options.progress)
+      std::fprintf(stderr, "tabletop: %s rate A %.3f B %.3f, FP/frame A %.3f B %.3f\n", sc.c_str(),
+                   s.rate_a(), s.rate_b(), s.fpf_a(), s.fpf_b());
+    per_scenario[sc] = {{"frames", s.frames},
+                        {"objects_present", s.present},
+                        {"recognition_rate_a", s.rate_a()},
+                        {"recognition_rate_b", s.rate_b()},
+                        {"false_positives_per_frame_a", s.fpf_a()},
+                        {"false_positives_per_frame_b", s.fpf_b()}};
+    r.markdown += "| " + sc + " | " + std::to_string(s.frames) + " | " + std::to_string(s.present) +
+                  " | " + fixed(s.rate_a()) + " | " + fixed(s.rate_b()) + " | " + fixed(s.fpf_a()) +
+                  " | " + fixed(s.fpf_b()) + " |\n";
+    all.add(s);
+  }
+  nlohmann::json per_class = nlohmann::json::object();
+  for (const auto& [c, v] : all.per_class)
+    per_class[c] = v.second ? double(v.first) / v.second : 0.0;
+  r.metrics = {{"recognition_rate_a", all.rate_a()},
+               {"recognition_rate_b", all.rate_b()},
+               {"false_positives_per_frame_a", all.fpf_a()},
+               {"false_positives_per_frame_b", all.fpf_b()},
+               {"per_class_accuracy", per_class},
+               {"scenarios", per_scenario}};
+  r.targets = {{"recognition_rate_b", 0.9},
+               {"false_positives_per_frame_b", "fewer than method A (or both 0)"}};
+  const bool fewer = all.fp_b < all.fp_a || (all.fp_a == 0 && all.fp_b == 0);
+  r.met = all.rate_b() >= 0.9 && fewer;
+  r.markdown += "| all | " + std::to_string(all.frames) + " | " + std::to_string(all.present) +
+                " | " + fixed(all.rate_a()) + " | " + fixed(all.rate_b()) + " | " +
+                fixed(all.fpf_a()) + " | " + fixed(all.fpf_b()) + " |\n\n" +
+                "Targets: recognition rate >= 0.9 with method B, fewer false positives per "
+                "frame with B than with A. KTH reports method B removing most single-frame "
+                "false positives.\n";
+  r.details = {{"training_views", t.views},
+               {"training_signatures", t.signatures},
+               {"reject_distance_l1", reject},
+               {"held_out_views", t.held_out_distances.size()},
+               {"classes", kClasses},
+               {"distractors", kDistractors},
+               {"sequences_per_scenario", sequences},
+               {"frames_per_sequence", frames},
+               {"scored_from_frame", 4},
+               {"confusion_a", all.confusion_a}};
+  Plot plot;
+  plot.title = "Tabletop recognition: method A vs B";
+  plot.x_label = "scenario (0 objects, 1 distractors, 2 occlusion)";
+  plot.y_label = "recognition rate";
+  PlotSeries a{"method A", {}, {}, "#1f77b4", false}, b{"method B", {}, {}, "#d62728", false};
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    a.x.push_back(double(k)), b.x.push_back(double(k));
+    a.y.push_back(per_scenario[scenarios[k]]["recognition_rate_a"].get<double>());
+    b.y.push_back(per_scenario[scenarios[k]]["recognition_rate_b"].get<double>());
+  }
+  plot.series = {a, b};
+  r.plots.emplace_back("recognition_rate.svg", plot.svg());
+  return r;
+}
+
+}  // namespace kinsim::cli
