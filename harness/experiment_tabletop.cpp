@@ -30,7 +30,7 @@ const std::vector<std::string> kDistractors = {"ball", "funnel", "ring"};
 constexpr std::uint64_t kTestSeedBase = 1000;
 /// View sphere of the CAD views: KTH renders its models all around and from above.
 constexpr double kViewDistance = 1.1;  ///< m, about the table's distance in the test frames
-const std::vector<double> kElevationsDeg = {20, 35, 50, 65};
+const std::vector<double> kElevationsDeg = {20, 27.5, 35, 42.5, 50, 57.5, 65};
 
 recognition::SegmentationOptions table_segmentation(int threads) {
   recognition::SegmentationOptions o;
@@ -59,6 +59,7 @@ struct Training {
   recognition::CvfhRecognizer recognizer;
   std::size_t views = 0, signatures = 0;
   std::vector<double> held_out_distances;  ///< nearest distances of noisy held-out views
+  std::map<std::string, std::vector<double>> held_out_by_class;
 };
 
 Training train(int instances, int azimuth_step_deg, int threads, bool progress) {
@@ -115,10 +116,15 @@ Training train(int instances, int azimuth_step_deg, int threads, bool progress) 
     recognition::CvfhRecognizer without;
     without.train(std::move(others));
     for (const HeldOut& h : held_out)
-      if (h.instance == s) t.held_out_distances.push_back(without.match(h.signatures).distance);
+      if (h.instance == s) {
+        const double d = without.match(h.signatures).distance;
+        t.held_out_distances.push_back(d);
+        t.held_out_by_class[h.label].push_back(d);
+      }
   }
   t.recognizer.train(std::move(views));
   std::sort(t.held_out_distances.begin(), t.held_out_distances.end());
+  for (auto& [label, d] : t.held_out_by_class) std::sort(d.begin(), d.end());
   return t;
 }
 
@@ -278,10 +284,15 @@ ExperimentResult run_tabletop_experiment(const ExperimentOptions& options) {
   const int sequences = options.full ? 5 : 2;
   const int frames = options.full ? 20 : 12;
   Training t = train(instances, azimuth_step, options.threads, options.progress);
-  // The rejection distance: the 95th percentile of the held-out views' nearest distances, so
-  // about 1 in 20 noisy views of a known object is rejected in a single frame.
+  // The rejection distances: per class, the 95th percentile of its held-out views' nearest
+  // distances, so about 1 in 20 noisy views of a known object is rejected in a single frame.
   const double reject = percentile(t.held_out_distances, 0.95);
   t.recognizer.set_reject_distance(reject);
+  nlohmann::json class_reject = nlohmann::json::object();
+  for (const auto& [label, d] : t.held_out_by_class) {
+    t.recognizer.set_reject_distance(label, percentile(d, 0.95));
+    class_reject[label] = percentile(d, 0.95);
+  }
 
   const std::vector<std::string> scenarios = {"objects", "distractors", "occlusion"};
   Tally all;
@@ -336,6 +347,7 @@ ExperimentResult run_tabletop_experiment(const ExperimentOptions& options) {
   r.details = {{"training_views", t.views},
                {"training_signatures", t.signatures},
                {"reject_distance_l1", reject},
+               {"reject_distance_l1_per_class", class_reject},
                {"held_out_views", t.held_out_distances.size()},
                {"classes", kClasses},
                {"distractors", kDistractors},

@@ -60,7 +60,7 @@ CvfhMatch CvfhRecognizer::match(const std::vector<core::VfhSignature>& signature
   }
   if (best_row < 0) return best;
   best.view = owner_[std::size_t(best_row)];
-  best.accepted = best.distance <= reject_distance_;
+  best.accepted = best.distance <= reject_distance(views_[std::size_t(best.view)].label);
   best.label = best.accepted ? views_[std::size_t(best.view)].label : "unknown";
   return best;
 }

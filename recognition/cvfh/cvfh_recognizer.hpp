@@ -10,6 +10,7 @@
 /// matter (both weigh absolute bin differences; chi-square only divides by the bins' mass).
 
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,7 +34,7 @@ struct CvfhMatch {
   int view = -1;  ///< index of the nearest training view; -1: nothing to match
   std::string label = "unknown";
   double distance = std::numeric_limits<double>::infinity();  ///< L1 of the best pair
-  bool accepted = false;  ///< distance <= the rejection distance
+  bool accepted = false;  ///< distance <= the rejection distance of the view's class
 };
 
 class CvfhRecognizer {
@@ -53,6 +54,16 @@ class CvfhRecognizer {
   /// Matches at most this far are accepted.
   void set_reject_distance(double distance) { reject_distance_ = distance; }
   double reject_distance() const { return reject_distance_; }
+  /// A class of its own distance, in place of the common one: classes whose views differ more
+  /// from one another (a bowl seen into, a bottle seen side-on) lie farther from their nearest
+  /// training view.
+  void set_reject_distance(const std::string& label, double distance) {
+    class_reject_[label] = distance;
+  }
+  double reject_distance(const std::string& label) const {
+    const auto it = class_reject_.find(label);
+    return it == class_reject_.end() ? reject_distance_ : it->second;
+  }
 
  private:
   struct Index;
@@ -60,6 +71,7 @@ class CvfhRecognizer {
   std::vector<int> owner_;  ///< per training signature, its view
   std::unique_ptr<Index> index_;
   double reject_distance_ = std::numeric_limits<double>::infinity();
+  std::map<std::string, double> class_reject_;
 };
 
 /// The L1 distance of two signatures, in double (the reference the kd-tree is tested against).

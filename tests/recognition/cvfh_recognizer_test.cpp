@@ -59,6 +59,9 @@ TEST(CvfhRecognizer, RejectsMatchesBeyondTheDistance) {
   EXPECT_FALSE(far.accepted);
   EXPECT_EQ(far.label, "unknown");
   EXPECT_EQ(far.view, 0);
+  r.set_reject_distance("bowl", 2.5);  // the class's own distance wins over the common one
+  EXPECT_TRUE(r.match({near}).accepted);
+  EXPECT_EQ(r.reject_distance("mug"), 1.5);
   EXPECT_EQ(r.match({}).view, -1);
   EXPECT_THROW(CvfhRecognizer().train({}), std::invalid_argument);
 }
