@@ -41,6 +41,7 @@ struct ExperimentDefinition {
 
 ExperimentResult run_shapes_experiment(const ExperimentOptions& options);
 ExperimentResult run_online_experiment(const ExperimentOptions& options);
+ExperimentResult run_tabletop_experiment(const ExperimentOptions& options);
 
 /// Every experiment, in the order the help lists them.
 const std::vector<ExperimentDefinition>& experiments();

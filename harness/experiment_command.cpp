@@ -17,6 +17,7 @@ const std::vector<ExperimentDefinition>& experiments() {
   static const std::vector<ExperimentDefinition> table = {
       {"shapes", "per-point primitive shape classes: k-means on PFH vs SVM", run_shapes_experiment},
       {"online", "the moving-shape system end to end: fps and classification rate", run_online_experiment},
+      {"tabletop", "KTH: CVFH on CAD views, cluttered tables, method A vs B", run_tabletop_experiment},
   };
   return table;
 }

@@ -39,6 +39,10 @@ kinsim_test_folder(kinsim_recognition_tests recognition kinsim::recognition
 add_test(NAME golden_check_fast
   COMMAND $<TARGET_FILE:kinsim> golden check --fast --golden-dir ${PROJECT_SOURCE_DIR}/golden)
 set_tests_properties(golden_check_fast PROPERTIES TIMEOUT 120 LABELS golden)
+# Segmentation and recognition are tested on frames the renderer makes.
+if(TARGET kinsim_recognition_tests)
+  target_link_libraries(kinsim_recognition_tests PRIVATE kinsim::render)
+endif()
 kinsim_test_folder(kinsim_noise_tests noise kinsim::render)
 if(TARGET kinsim_noise_tests)
   add_dependencies(kinsim_noise_tests kinsim)
