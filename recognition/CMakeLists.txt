@@ -10,8 +10,10 @@ set_target_properties(kinsim_recognition PROPERTIES EXPORT_NAME recognition
 find_path(KINSIM_LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
 find_library(KINSIM_LIBSVM_LIBRARY svm REQUIRED)
 target_include_directories(kinsim_recognition SYSTEM PRIVATE ${KINSIM_LIBSVM_INCLUDE_DIR})
+# FLANN's kd-tree (header-only, found by core/) indexes VFH signatures for chi-square search.
+target_include_directories(kinsim_recognition SYSTEM PRIVATE ${KINSIM_FLANN_INCLUDE_DIR})
 target_link_libraries(kinsim_recognition PUBLIC kinsim::core kinsim::common Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE $<BUILD_INTERFACE:kinsim_warnings> TBB::tbb ${KINSIM_LIBSVM_LIBRARY})
+  PRIVATE $<BUILD_INTERFACE:kinsim_warnings> TBB::tbb ${KINSIM_LIBSVM_LIBRARY} ${KINSIM_LZ4_LIBRARY})
 install(TARGETS kinsim_recognition EXPORT kinsimTargets)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/recognition
   FILES_MATCHING PATTERN "*.hpp")
