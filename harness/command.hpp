@@ -30,5 +30,8 @@ void add_dataset_command(CLI::App& app);
 void add_motion_command(CLI::App& app);
 void add_validate_motion_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
+void add_train_command(CLI::App& app);
+void add_classify_command(CLI::App& app);
+void add_recognize_command(CLI::App& app);
 
 }  // namespace kinsim::cli

@@ -50,6 +50,9 @@ int main(int argc, char** argv) {
   add_motion_command(app);
   add_validate_motion_command(app);
   add_experiment_command(app);
+  add_train_command(app);
+  add_classify_command(app);
+  add_recognize_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

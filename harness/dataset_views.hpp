@@ -1,0 +1,40 @@
+#pragma once
+/// A rendered dataset's object views read back as VFH views: each manifest record with its
+/// object cloud (`<key>.object.pcd`, cut out by the label image) turned into one descriptor.
+/// `kinsim train` and the recognition experiments share it, so a model's training views and an
+/// experiment's test views are described the same way.
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "recognition/global/object_vfh.hpp"
+#include "recognition/global/vfh_view_database.hpp"
+
+namespace kinsim::cli {
+
+struct DatasetView {
+  recognition::ViewRecord record;
+  std::string split, noise;
+  nlohmann::json manifest;                      ///< the sample's manifest record as written
+  std::optional<core::VfhSignature> signature;  ///< none when the view is too small
+  std::string skipped;                          ///< why there is no signature
+};
+
+/// Every record of DIR/manifest.jsonl whose split is in `splits` (empty: all), in manifest
+/// order, described with `descriptor` on `threads` threads (results do not depend on them).
+/// Throws std::runtime_error naming the file for a missing manifest or an unreadable cloud.
+std::vector<DatasetView> read_dataset_views(
+    const std::filesystem::path& dir, const std::vector<std::string>& splits,
+    const recognition::ObjectVfhOptions& descriptor, int threads,
+    const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// The views that have a signature, as a database.
+recognition::VfhViewDatabase view_database(const std::vector<DatasetView>& views);
+
+}  // namespace kinsim::cli
