@@ -41,6 +41,16 @@ fs::path object_cloud(const fs::path& dir, const json& m) {
   throw std::runtime_error("sample " + m.at("key").get<std::string>() + " lists no object cloud");
 }
 
+void describe(const fs::path& dir, const recognition::ObjectVfhOptions& options, DatasetView& v) {
+  const core::PcdCloud cloud = core::read_pcd(object_cloud(dir, v.manifest).string());
+  v.record.points = cloud.points.size();
+  try {
+    v.signature = recognition::object_vfh(cloud.points, options);
+  } catch (const std::invalid_argument& e) {
+    v.skipped = e.what();
+  }
+}
+
 }  // namespace
 
 std::vector<DatasetView> read_dataset_views(
@@ -74,12 +84,10 @@ std::vector<DatasetView> read_dataset_views(
   one_thread.threads = 1;  // the views themselves run in parallel
   parallel_for(views.size(), threads, [&](std::size_t i) {
     DatasetView& v = views[i];
-    const core::PcdCloud cloud = core::read_pcd(object_cloud(dir, v.manifest).string());
-    v.record.points = cloud.points.size();
-    try {
-      v.signature = recognition::object_vfh(cloud.points, one_thread);
-    } catch (const std::invalid_argument& e) {
-      v.skipped = e.what();
+    if (v.manifest.value("object_points", std::size_t{1}) == 0) {
+      v.skipped = "the object left no point in the view";  // its PCD has no point to read
+    } else {
+      describe(dir, one_thread, v);
     }
     const std::size_t d = ++done;
     if (progress) {

@@ -18,7 +18,7 @@ struct ExperimentOptions {
   bool full = false;          ///< the whole protocol instead of the representative subset
   int threads = 0;            ///< 0: all cores
   std::uint64_t seed = 1;
-  bool progress = true;       ///< progress lines on stderr
+  bool progress = true;  ///< progress lines on stderr
 };
 
 struct ExperimentResult {
@@ -38,6 +38,9 @@ struct ExperimentDefinition {
   const char* summary;  ///< one line for --help
   ExperimentFunction run;
 };
+
+ExperimentResult run_caran_experiment(const ExperimentOptions& options);
+ExperimentResult run_retrieval_experiment(const ExperimentOptions& options);
 
 /// Every experiment, in the order the help lists them.
 const std::vector<ExperimentDefinition>& experiments();

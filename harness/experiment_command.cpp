@@ -15,6 +15,10 @@ namespace kinsim::cli {
 
 const std::vector<ExperimentDefinition>& experiments() {
   static const std::vector<ExperimentDefinition> table = {
+      {"caran", "VFH + SVM: clean training views, noisy unseen furniture in a room (Caran Table 1)",
+       &run_caran_experiment},
+      {"retrieval", "VFH + chi-square kd-tree: self-retrieval and unseen views' top 3 (Kebüde)",
+       &run_retrieval_experiment},
   };
   return table;
 }
@@ -86,8 +90,9 @@ void run(const ExperimentArgs& args) {
 
 void add_experiment_command(CLI::App& app) {
   auto args = std::make_shared<ExperimentArgs>();
-  std::string help = "Run one of the seeds' experiments on rendered data; writes DIR/result.json, "
-                     "result.md and plots. Experiments:";
+  std::string help =
+      "Run one of the seeds' experiments on rendered data; writes DIR/result.json, "
+      "result.md and plots. Experiments:";
   for (const auto& e : experiments()) help += std::string("\n  ") + e.name + ": " + e.summary;
   auto* cmd = app.add_subcommand("experiment", help);
   cmd->add_option("name", args->name, "Experiment name")->required();

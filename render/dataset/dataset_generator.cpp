@@ -80,6 +80,7 @@ class Journal {
 struct Worker {
   std::unique_ptr<ModelStage> stage;
   Frame frame;
+  Frame unoccluded;
   PointSet object;
   std::string frame_bytes;
   NoiseModel none{*NoiseConfig::preset("none")};
@@ -100,11 +101,48 @@ json write_hashed(const fs::path& dir, const std::string& relative, const std::s
   return {{"path", relative}, {"sha256", sha256_hex(bytes)}, {"bytes", bytes.size()}};
 }
 
+/// What the room did to the view: the furniture and where it stands, the pixels of the object
+/// each piece (or the walls) hides, and the share of the object left in view.
+json room_record(const ModelStage& stage, const SensorModel& sensor,
+                 const Eigen::Isometry3d& camera, const Frame& f, Frame& unoccluded) {
+  stage.render_unoccluded(sensor, camera, unoccluded);
+  std::map<std::uint16_t, std::size_t> hidden;
+  std::size_t alone = 0, seen = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (unoccluded.instance_id[i] != ModelStage::kObjectLabel) continue;
+    ++alone;
+    if (f.instance_id[i] == ModelStage::kObjectLabel)
+      ++seen;
+    else
+      ++hidden[f.instance_id[i]];
+  }
+  json furniture = json::array(), occluders = json::array();
+  for (std::size_t k = 0; k < stage.furniture().size(); ++k) {
+    const RoomPiece& p = stage.furniture()[k];
+    const auto label = static_cast<std::uint16_t>(stage.walls_label() + 1 + k);
+    furniture.push_back({{"key", p.key}, {"class", p.class_name}, {"label", label},
+                         {"source", p.generator + " --seed " + std::to_string(p.seed)},
+                         {"pose", pose_json(p.pose)}});
+    if (hidden.count(label))
+      occluders.push_back({{"key", p.key}, {"label", label}, {"pixels", hidden[label]}});
+  }
+  if (hidden.count(stage.walls_label()))
+    occluders.push_back({{"key", "walls"},
+                         {"label", stage.walls_label()},
+                         {"pixels", hidden[stage.walls_label()]}});
+  return {{"walls_label", stage.walls_label()},
+          {"furniture", furniture},
+          {"unoccluded_pixels", alone},
+          {"visible_fraction", alone ? static_cast<double>(seen) / static_cast<double>(alone) : 0.0},
+          {"occluders", occluders}};
+}
+
 std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, const DatasetSample& s,
                           const fs::path& dir, Worker& w) {
   const DatasetInstance& inst = plan.instances[s.instance];
   if (!w.stage || w.stage->instance() != s.instance)
-    w.stage = std::make_unique<ModelStage>(inst, spec.floor);
+    w.stage = std::make_unique<ModelStage>(inst, spec.floor, inst.room ? &*spec.room : nullptr,
+                                           spec.views, spec.seed);
   const SensorModel& sensor = spec.sensors[s.sensor];
   const Eigen::Isometry3d camera =
       w.stage->camera(s.azimuth_deg, s.distance, spec.views.sensor_height);
@@ -147,6 +185,7 @@ std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, cons
   record["object_in_camera"] = pose_json(camera.inverse() * object_pose);
   record["object_pixels"] = pixels;
   record["object_points"] = object.size();
+  if (w.stage->in_room()) record["room"] = room_record(*w.stage, sensor, camera, f, w.unoccluded);
   frame_pcd_bytes(f, Eigen::Isometry3d::Identity(), w.frame_bytes);
   record["files"] = {write_hashed(dir, files.frame_path, w.frame_bytes),
                      write_hashed(dir, files.object_path, points_pcd_bytes(object))};
@@ -212,7 +251,7 @@ std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan
     classes.push_back({{"id", c + 1}, {"name", plan.classes[c]}});
   d["classes"] = classes;
   json instances = json::array();
-  for (const auto& i : plan.instances)
+  for (const auto& i : plan.instances) {
     instances.push_back({{"id", i.instance_id},
                          {"key", i.key},
                          {"class", i.class_name},
@@ -220,8 +259,21 @@ std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan
                          {"split", i.split},
                          {"noise", i.noise},
                          {"source", i.source}});
+    if (i.room) instances.back()["room"] = true;
+  }
   d["instances"] = instances;
   d["labels"] = {{"0", "nothing hit"}, {"1", "the object"}, {"2", "the floor"}};
+  if (spec.room) {
+    // Only specs with a room carry these keys, so every other dataset.json stays as it was.
+    const RoomSpec& r = *spec.room;
+    d["room"] = {{"half_extent", r.half_extent},
+                 {"wall_height", r.wall_height},
+                 {"furniture", r.furniture},
+                 {"generators", r.generators},
+                 {"first_seed", r.first_seed}};
+    d["labels"]["3 (room)"] = "the walls (the floor's label + 1 without a floor)";
+    d["labels"]["4.. (room)"] = "the room's furniture, as each sample's room.furniture lists it";
+  }
   d["files"] = {
       {"<key>.pcd",
        "the organized frame: binary PCD, PCL PointXYZRGBL (x y z rgba label), NaN = no return"},

@@ -40,6 +40,7 @@ DatasetPlan plan_dataset(const DatasetSpec& spec, std::vector<std::string>* warn
     base.split = e.split;
     base.noise = e.noise;
     base.scale = e.scale;
+    base.room = e.room;
     if (e.mesh) {
       auto& cached = meshes[*e.mesh];
       if (!cached) {

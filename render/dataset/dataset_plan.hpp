@@ -25,6 +25,7 @@ struct DatasetInstance {
   std::string generator;
   std::uint64_t seed = 0;
   std::shared_ptr<const Model> mesh;  ///< loaded mesh files; generators are built on demand
+  bool room = false;                  ///< stands in the spec's room
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
 };
 

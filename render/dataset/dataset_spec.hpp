@@ -31,6 +31,20 @@ struct ModelEntry {
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   std::string split;           ///< free label recorded with every sample ("train", "test", ...)
   std::string noise = "none";  ///< "none" or "kinect"
+  bool room = false;           ///< seen inside the spec's `room:` (walls, other furniture)
+  int line = 0;
+};
+
+/// The `room:` section: a furnished room that models with `room: true` stand in (Caran's
+/// test scenes: walls, a floor and other furniture partly hiding the object). The furniture is
+/// drawn per instance from its own seeds, so it never repeats a model of the dataset.
+struct RoomSpec {
+  double half_extent = 4.0;  ///< m: the walls stand on the square of this half-width around
+                             ///< the object; every view must lie inside it
+  double wall_height = 2.6;  ///< m, a usual ceiling height
+  int furniture = 4;         ///< other pieces placed around the object (fewer if they do not fit)
+  std::vector<std::string> generators = {"chair", "table", "bookshelf"};
+  std::uint64_t first_seed = 1'000'000;  ///< furniture seeds: first_seed + instance x furniture + k
   int line = 0;
 };
 
@@ -53,6 +67,7 @@ struct DatasetSpec {
   std::vector<SensorModel> sensors = {SensorModel::kinect_qvga()};
   ViewSpec views;
   bool floor = true;
+  std::optional<RoomSpec> room;
   std::vector<ModelEntry> models;
 };
 

@@ -37,7 +37,7 @@ class DatasetSpecParser {
   DatasetSpec parse(const YAML::Node& root) {
     if (!root.IsDefined() || root.IsNull()) in_.fail_at(0, "empty dataset spec");
     in_.check_keys(root, "the dataset spec",
-                   {"description", "seed", "sensors", "noise", "views", "floor", "models"});
+                   {"description", "seed", "sensors", "noise", "views", "floor", "room", "models"});
     if (root["description"]) spec_.description = in_.string(root["description"], "description");
     if (root["seed"]) {
       const long long seed = in_.integer(root["seed"], "seed");
@@ -49,6 +49,7 @@ class DatasetSpecParser {
     if (root["noise"]) noise = noise_name(root["noise"], "noise");
     if (root["views"]) spec_.views = views(root["views"]);
     if (root["floor"]) spec_.floor = in_.boolean(root["floor"], "floor");
+    if (root["room"]) spec_.room = room(root["room"]);
     const YAML::Node models = root["models"];
     if (!models || models.IsNull() || (models.IsSequence() && models.size() == 0))
       in_.fail(models ? models : root, "models: the dataset needs at least one model");
@@ -56,6 +57,16 @@ class DatasetSpecParser {
     std::set<std::string> names;
     for (std::size_t i = 0; i < models.size(); ++i)
       spec_.models.push_back(model(models[i], i, noise, names));
+    for (std::size_t i = 0; i < spec_.models.size(); ++i) {
+      if (!spec_.models[i].room) continue;
+      if (!spec_.room)
+        in_.fail(models[i]["room"], "models[" + std::to_string(i) +
+                                        "].room: the spec has no room: section to place it in");
+      for (double d : spec_.views.distances)
+        if (d > spec_.room->half_extent - 0.3)
+          in_.fail(root["room"], "room.half_extent: the view distance " + std::to_string(d) +
+                                     " m must stay 0.3 m inside the walls");
+    }
     return spec_;
   }
 
@@ -118,16 +129,52 @@ class DatasetSpecParser {
     return v;
   }
 
+  RoomSpec room(const YAML::Node& node) {
+    in_.check_keys(node, "room",
+                   {"half_extent", "wall_height", "furniture", "generators", "first_seed"});
+    RoomSpec r;
+    r.line = node.Mark().line + 1;
+    if (node["half_extent"]) {
+      r.half_extent = in_.positive(node["half_extent"], "room.half_extent");
+      if (r.half_extent > 20) in_.fail(node["half_extent"], "room.half_extent must be <= 20 m");
+    }
+    if (node["wall_height"]) r.wall_height = in_.positive(node["wall_height"], "room.wall_height");
+    if (node["furniture"]) {
+      const long long n = in_.integer(node["furniture"], "room.furniture");
+      if (n < 0 || n > 32) in_.fail(node["furniture"], "room.furniture must be in 0..32");
+      r.furniture = static_cast<int>(n);
+    }
+    if (node["generators"]) {
+      const YAML::Node g = node["generators"];
+      if (!g.IsSequence() || g.size() == 0)
+        in_.fail(g, "room.generators must be a non-empty list of generator names");
+      r.generators.clear();
+      for (const auto& n : g) {
+        const std::string name = in_.string(n, "room.generators");
+        if (!procedural::has_generator(name)) in_.fail(n, "room.generators: unknown class '" + name + "'");
+        r.generators.push_back(name);
+      }
+    }
+    if (node["first_seed"]) {
+      const long long s = in_.integer(node["first_seed"], "room.first_seed");
+      if (s < 0) in_.fail(node["first_seed"], "room.first_seed must be >= 0");
+      r.first_seed = static_cast<std::uint64_t>(s);
+    }
+    return r;
+  }
+
   ModelEntry model(const YAML::Node& node, std::size_t index, const std::string& noise,
                    std::set<std::string>& names) {
     const std::string what = "models[" + std::to_string(index) + "]";
     in_.check_keys(
         node, what,
-        {"generator", "count", "first_seed", "mesh", "name", "class", "scale", "split", "noise"});
+        {"generator", "count", "first_seed", "mesh", "name", "class", "scale", "split", "noise",
+         "room"});
     ModelEntry m;
     m.line = node.Mark().line + 1;
     m.noise = node["noise"] ? noise_name(node["noise"], what + ".noise") : noise;
     if (node["split"]) m.split = in_.string(node["split"], what + ".split");
+    if (node["room"]) m.room = in_.boolean(node["room"], what + ".room");
     if (node["generator"] && node["mesh"])
       in_.fail(node, what + ": give either generator or mesh, not both");
     if (node["generator"]) {

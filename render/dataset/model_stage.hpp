@@ -9,6 +9,7 @@
 
 #include "render/cast/caster.hpp"
 #include "render/dataset/dataset_plan.hpp"
+#include "render/dataset/room_layout.hpp"
 #include "render/frame/frame.hpp"
 #include "render/noise/noise_model.hpp"
 #include "render/scene/world.hpp"
@@ -24,6 +25,11 @@ class ModelStage {
   /// The object at the origin (its model frame: standing on z = 0), on a floor unless `floor`
   /// is false. The caster runs on one thread: datasets spread views over threads instead.
   ModelStage(const DatasetInstance& instance, bool floor);
+  /// The same object inside the spec's room (`room` non-null): walls (label kWallsLabel
+  /// after the floor's) and the furniture placed by place_room_furniture (the labels after).
+  /// The object alone on its floor is kept too, to tell which pixels the room hides.
+  ModelStage(const DatasetInstance& instance, bool floor, const RoomSpec* room,
+             const ViewSpec& views, std::uint64_t spec_seed);
   ModelStage(const ModelStage&) = delete;
   ModelStage& operator=(const ModelStage&) = delete;
 
@@ -37,7 +43,15 @@ class ModelStage {
   void render(const SensorModel& sensor, const Eigen::Isometry3d& world_from_camera,
               const NoiseModel* noise, std::uint64_t seed, Frame& frame) const;
 
+  /// The object alone on its floor, noise-free: its pixels are those the room may hide.
+  void render_unoccluded(const SensorModel& sensor, const Eigen::Isometry3d& world_from_camera,
+                         Frame& frame) const;
+
   std::size_t instance() const { return instance_; }
+  bool in_room() const { return alone_caster_ != nullptr; }
+  std::uint16_t walls_label() const { return walls_label_; }
+  /// The room's furniture; piece k has label walls_label() + 1 + k.
+  const std::vector<RoomPiece>& furniture() const { return furniture_; }
   /// The object's axis-aligned bounds in the world (its pose is the identity).
   const Eigen::AlignedBox3d& bounds() const { return bounds_; }
 
@@ -46,6 +60,10 @@ class ModelStage {
   World world_;
   std::unique_ptr<Caster> caster_;
   Eigen::AlignedBox3d bounds_;
+  std::uint16_t walls_label_ = 0;
+  std::vector<RoomPiece> furniture_;
+  World alone_world_;
+  std::unique_ptr<Caster> alone_caster_;
 };
 
 }  // namespace kinsim
