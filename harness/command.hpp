@@ -31,5 +31,8 @@ void add_motion_command(CLI::App& app);
 void add_validate_motion_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_golden_command(CLI::App& app);
+void add_train_command(CLI::App& app);
+void add_classify_command(CLI::App& app);
+void add_recognize_command(CLI::App& app);
 
 }  // namespace kinsim::cli

@@ -18,7 +18,7 @@ struct ExperimentOptions {
   bool full = false;          ///< the whole protocol instead of the representative subset
   int threads = 0;            ///< 0: all cores
   std::uint64_t seed = 1;
-  bool progress = true;       ///< progress lines on stderr
+  bool progress = true;  ///< progress lines on stderr
 };
 
 struct ExperimentResult {
@@ -42,6 +42,8 @@ struct ExperimentDefinition {
 ExperimentResult run_shapes_experiment(const ExperimentOptions& options);
 ExperimentResult run_online_experiment(const ExperimentOptions& options);
 ExperimentResult run_tabletop_experiment(const ExperimentOptions& options);
+ExperimentResult run_caran_experiment(const ExperimentOptions& options);
+ExperimentResult run_retrieval_experiment(const ExperimentOptions& options);
 
 /// Every experiment, in the order the help lists them.
 const std::vector<ExperimentDefinition>& experiments();

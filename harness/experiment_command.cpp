@@ -15,9 +15,13 @@ namespace kinsim::cli {
 
 const std::vector<ExperimentDefinition>& experiments() {
   static const std::vector<ExperimentDefinition> table = {
+      {"caran", "VFH + SVM: clean training views, noisy unseen furniture in a room (Caran Table 1)",
+       &run_caran_experiment},
       {"shapes", "per-point primitive shape classes: k-means on PFH vs SVM", run_shapes_experiment},
-      {"online", "the moving-shape system end to end: fps and classification rate", run_online_experiment},
+      {"retrieval", "VFH + chi-square kd-tree: self-retrieval and unseen views' top 3 (Kebüde)",
+       &run_retrieval_experiment},
       {"tabletop", "KTH: CVFH on CAD views, cluttered tables, method A vs B", run_tabletop_experiment},
+      {"online", "the moving-shape system end to end: fps and classification rate", run_online_experiment},
   };
   return table;
 }
@@ -89,8 +93,9 @@ void run(const ExperimentArgs& args) {
 
 void add_experiment_command(CLI::App& app) {
   auto args = std::make_shared<ExperimentArgs>();
-  std::string help = "Run one of the seeds' experiments on rendered data; writes DIR/result.json, "
-                     "result.md and plots. Experiments:";
+  std::string help =
+      "Run one of the seeds' experiments on rendered data; writes DIR/result.json, "
+      "result.md and plots. Experiments:";
   for (const auto& e : experiments()) help += std::string("\n  ") + e.name + ": " + e.summary;
   auto* cmd = app.add_subcommand("experiment", help);
   cmd->add_option("name", args->name, "Experiment name")->required();

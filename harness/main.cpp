@@ -51,6 +51,9 @@ int main(int argc, char** argv) {
   add_validate_motion_command(app);
   add_experiment_command(app);
   add_golden_command(app);
+  add_train_command(app);
+  add_classify_command(app);
+  add_recognize_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
