@@ -21,25 +21,47 @@ constexpr double kU = 0x1p-24;
 /// lane whose eigen gap is wide enough to settle (a slow lane fails the residual test).
 constexpr int kNewtonSteps = 12;
 
-/// How far PCL's result may stray from ours, in multiples of the rounding estimates below.
+/// How far PCL's result may stray from ours. Both start from the same float terms
+/// t = fl(dᵢ·dⱼ) (d = p − q, the query being PCL's first, zero-distance neighbour); they differ
+/// in (a) the order the n terms are summed and (b) PCL's float eigen solve. In units of the
+/// matrix scaled to a largest entry of 1 (s), with eigenvalues λ0 ≤ λ1 ≤ λ2, g1 = λ1 − λ0 and
+/// g2 = λ2 − λ0:
 ///
-/// Sums. PCL adds a lane's n terms in float in order of distance, this scan in image order.
-/// Every addition rounds by at most u·|partial sum| (u = 2⁻²⁴); treated as independent and
-/// uniform, these give each sum a standard deviation of about u·√n·Σ|t|/3, and the
-/// difference of the two orders about 0.5·u·√n·Σ|t|. With |d| ≤ r for every term,
-/// Σ|dᵢdⱼ| ≤ n·T and Σ|dᵢ| ≤ n·√T (T the mean squared distance to the query), so a
-/// covariance entry Sᵢⱼ/n − mᵢmⱼ differs by σ ≈ 0.5·u·√n·(T + 2·|m|·√T), m the mean offset.
-/// The normal moves by the perturbation projected on two eigenvectors (at most √2·σ per
-/// projection) over the eigen gap, the curvature by the perturbation of λ0 over the trace.
-/// The estimate is one standard deviation of those (kSumSigmas = √2): a lane settled at
-/// kPclRoundingTolerance = 1e-5 lies ten of them inside the promised 1e-4. The rigorous worst
-/// case of the sums, 2·(n − 1)·u·Σ|t|, is at most 3·√n times the estimate, so a settled lane
-/// is within 1e-2 of PCL whatever its rounding does, for any n up to 10⁵.
-constexpr double kSumSigmas = 1.4142135623730951;
-/// Eigen solve. PCL's float closed form (pcl::eigen33) works on the matrix scaled to a
-/// largest entry of 1; its cubic's roots carry an absolute error of a few u each (the
-/// trigonometric formula adds O(1) terms), and the cross product of rows inherits it.
-constexpr double kSolverRoundoffs = 8.0;
+/// (a) Sums. Each float addition rounds by at most u·|partial sum| (u = 2⁻²⁴); a sum of
+/// dᵢ·dⱼ has partial sums of at most Σ|dᵢdⱼ| ≤ n·wᵢ·wⱼ (Cauchy–Schwarz, wᵢ² = mean dᵢ²), and
+/// with roundings of random sign the sum's error grows as √n, not n. The division by n, the
+/// means' products and the subtraction add a few roundings of the same size, and the means'
+/// sums Σdᵢ (partial sums ≤ n·wᵢ) enter through mᵢmⱼ with |mⱼ| ≤ wⱼ. So the covariance
+/// perturbation E has |Eᵢⱼ| ≈ u·(√n + 2)·wᵢ·wⱼ, for PCL's order and ours alike. The normal moves
+/// by the part of E·e0 orthogonal to e0 over the gap: |δn| ≤ |E·e0| / g1, and
+/// |E·e0| ≤ u·(√n + 2)·|w|·Σⱼ wⱼ|e0ⱼ| — small where the neighbourhood is thin along the
+/// camera axes the normal leans on, which is why the scan's sums settle most lanes.
+/// (b) Solve. pcl::eigen33 forms the characteristic cubic p(λ) = c0 − c1·λ + c2·λ² − λ³ in
+/// float: c0 (the determinant, five triple products) with an error of a few u·A0, A0 the sum
+/// of its terms' magnitudes, c1 with a few u·A1. A root moves by the coefficients' errors over
+/// the slope p'(λ0) = g1·g2: δλ0 ≈ u·(A0 + λ0·A1) / (g1·g2), and the eigenvector (the
+/// cofactors of M − λ0·I) by δλ0 / g1, plus a few u / g1 for the rounding of M's entries and
+/// of the cross products. The 1 / (g1²·g2) growth is what the float solve costs PCL on thin,
+/// elongated neighbourhoods (object edges, depth steps): there PCL's answer strays from the
+/// true eigenvector by far more than the sums' order, and only PCL's own arithmetic (the
+/// recompute) reproduces it. Where the determinant is within its error of float ε, or λ0
+/// within twice its error of 0, PCL may take its λ0 = 0 branch: the root's error then
+/// includes λ0 itself, which moves the normal by λ0 / g1 and the curvature by λ0·s / trace.
+///
+/// Both terms are estimates of the size of the rounding, not worst cases: measured against
+/// PCL on noisy rendered frames (default, tabletop) and the real table and office frames at
+/// r = 1, 2, 3, 5 cm, PCL's actual difference stayed below 3 times the estimate for every
+/// point (median 0.02-0.15 times). A lane is settled when the estimate is at most
+/// kPclRoundingTolerance = 3e-5, so every settled lane measured lies within 1e-4 of PCL. The
+/// rigorous worst case of the sums (every rounding of one sign, n·u instead of √n·u) is at
+/// most √n times the estimate, and the first-order root bound above takes the sum of the
+/// terms' magnitudes already: a settled lane is within 1e-2 of PCL for n up to 10⁵.
+constexpr double kSumRoundings = 2.0;    ///< the division, product and subtraction
+constexpr double kEntryRoundoffs = 4.0;  ///< M's entries and the cross products, per 1 / g1
+/// The determinant's roundings (two per triple product, four additions), and float ε, below
+/// which pcl::eigen33 takes the determinant for 0.
+constexpr double kDeterminantRoundoffs = 6.0;
+constexpr double kFloatEpsilon = 0x1p-23;
 
 /// Eight lanes of double (eight of float, int): one zmm (or ymm pair) per value; GCC's vector
 /// arithmetic rounds each lane as scalar code would, in every clone.
@@ -135,16 +157,29 @@ void solve(const RunMoments& m, const float (&q)[3][kRunLanes], float vx0, float
             wz = m02 * nx + m12 * ny + r22 * nz;
     const D residual = sqrt_lanes(wx * wx + wy * wy + wz * wz);
 
-    /// How far PCL's rounding can move this answer (see kSumSigmas, kSolverRoundoffs): the
-    /// matrix perturbation over the gap for the normal, over the trace for the curvature.
+    /// How far PCL's rounding can move this answer (see kPclRoundingTolerance's derivation).
     const D dn = __builtin_convertvector(count, D);
-    const D t = to_d(a[0]) + to_d(a[3]) + to_d(a[5]);
-    const D mean =
-        sqrt_lanes(to_d(a[6]) * to_d(a[6]) + to_d(a[7]) * to_d(a[7]) + to_d(a[8]) * to_d(a[8]));
-    const D sigma = 0.5 * kU * sqrt_lanes(dn) * (t + 2.0 * mean * sqrt_lanes(t));
-    const D e = kSumSigmas * sigma * inv_s + kSolverRoundoffs * kU;  // scaled units
-    const D normal_error = (e + residual) / gap;
-    const D curvature_error = 2.0 * e * s / to_d(trace_f);
+    /// RMS offsets along the camera axes (scaled units).
+    const D ox = sqrt_lanes(to_d(a[0]) * inv_s), oy = sqrt_lanes(to_d(a[3]) * inv_s),
+            oz = sqrt_lanes(to_d(a[5]) * inv_s);
+    const D spread = sqrt_lanes(ox * ox + oy * oy + oz * oz);
+    const D lean = ox * abs_lanes(nx) + oy * abs_lanes(ny) + oz * abs_lanes(nz);
+    const D sums = kU * (sqrt_lanes(dn) + kSumRoundings) * spread;
+    const D l2 = sum12 - l1;
+    const D g2 = l2 - l;
+    const D a0 = abs_lanes(m00 * m11 * m22) + 2.0 * abs_lanes(m01 * m02 * m12) +
+                 abs_lanes(m00) * m12 * m12 + abs_lanes(m11) * m02 * m02 +
+                 abs_lanes(m22) * m01 * m01;
+    const D a1 = abs_lanes(m00 * m11) + m01 * m01 + abs_lanes(m00 * m22) + m02 * m02 +
+                 abs_lanes(m11 * m22) + m12 * m12;
+    /// PCL takes λ0 = 0 where its determinant is below float ε or its root is not positive;
+    /// near either branch it may or may not, so its root may be 0 instead of λ0.
+    const D root_trig = kU * (a0 + l * a1) / (gap * g2);
+    const L near_branch = (p0 <= kFloatEpsilon + kDeterminantRoundoffs * kU * a0) |
+                          (l <= 2.0 * root_trig + kEntryRoundoffs * kU);
+    const D root = near_branch ? root_trig + l : root_trig;
+    const D normal_error = (sums * lean + root + kEntryRoundoffs * kU + residual) / gap;
+    const D curvature_error = 2.0 * (sums * spread + root) * s / to_d(trace_f);
 
     /// flipNormalTowardsViewpoint in float, as PCL; a dot product within the normal's
     /// uncertainty of 0 could flip either way in PCL.
@@ -158,10 +193,9 @@ void solve(const RunMoments& m, const float (&q)[3][kRunLanes], float vx0, float
     fx = flip ? -fx : fx, fy = flip ? -fy : fy, fz = flip ? -fz : fz;
     const D curvature = abs_lanes(l * s / to_d(trace_f));
 
-    /// PCL's solver branches (a determinant below float ε, a non-positive root) are taken
-    /// only by near-singular matrices; lanes near them are left to PCL's own arithmetic.
-    const L regular =
-        (p0 > 64.0 * kU) & (l > 64.0 * kU) & (s > double(std::numeric_limits<float>::min()));
+    /// PCL's solver branches are in the root's error above; a matrix of denormal entries
+    /// (PCL then does not scale it) is left to PCL's own arithmetic.
+    const L regular = s > double(std::numeric_limits<float>::min());
     const L sure = regular & (gap > 0.0) & (normal_error <= kPclRoundingTolerance) &
                    (curvature_error <= kPclRoundingTolerance) &
                    (abs_lanes(to_d(dot)) > 4.0 * normal_error * view);

@@ -11,10 +11,11 @@
 
 namespace kinsim::core {
 
-/// The displacement (of a normal component or of the curvature) by PCL's rounding above which
-/// a lane is recomputed in PCL's order and precision. An order below the 1e-4 PCL agreement the
-/// exact normals promise, so the estimate's tail stays far from it.
-constexpr double kPclRoundingTolerance = 1e-5;
+/// The estimated displacement (of a normal component or of the curvature) by PCL's rounding
+/// above which a lane is recomputed in PCL's order and precision: the estimate (lane_planes.cpp
+/// derives it) stays within a factor 3 of PCL's actual difference, so settled lanes lie within
+/// the 1e-4 PCL agreement the exact normals promise.
+constexpr double kPclRoundingTolerance = 3e-5;
 
 struct LanePlanes {
   alignas(64) float nx[kRunLanes], ny[kRunLanes], nz[kRunLanes], curvature[kRunLanes];
