@@ -17,9 +17,11 @@ namespace {
 /// Unit roundoff of float.
 constexpr double kU = 0x1p-24;
 
-/// Newton steps on the characteristic cubic from 0: enough to reach double precision for any
-/// lane whose eigen gap is wide enough to settle (a slow lane fails the residual test).
-constexpr int kNewtonSteps = 12;
+/// Newton steps on the characteristic cubic from 0. The first lands within about a relative
+/// λ0 / λ1 of the root and convergence is quadratic from there, so nine settle as many lanes
+/// of the test frames as twelve do; a slower lane keeps a residual |(M − λI)·n| ≥ |λ0 − λ|,
+/// which enters both error estimates (and unsettles it).
+constexpr int kNewtonSteps = 9;
 
 /// How far PCL's result may stray from ours. Both start from the same float terms
 /// t = fl(dᵢ·dⱼ) (d = p − q, the query being PCL's first, zero-distance neighbour); they differ
@@ -179,7 +181,7 @@ void solve(const RunMoments& m, const float (&q)[3][kRunLanes], float vx0, float
                           (l <= 2.0 * root_trig + kEntryRoundoffs * kU);
     const D root = near_branch ? root_trig + l : root_trig;
     const D normal_error = (sums * lean + root + kEntryRoundoffs * kU + residual) / gap;
-    const D curvature_error = 2.0 * (sums * spread + root) * s / to_d(trace_f);
+    const D curvature_error = (2.0 * (sums * spread + root) + residual) * s / to_d(trace_f);
 
     /// flipNormalTowardsViewpoint in float, as PCL; a dot product within the normal's
     /// uncertainty of 0 could flip either way in PCL.

@@ -96,16 +96,20 @@ void OrganizedWindowSearch::radius_search(std::size_t i, float radius, std::vect
 
   const float r2 = detail::squared_radius(radius);
   thread_local std::vector<std::uint64_t> found;
-  found.clear();
+  found.resize(std::size_t(win.v1 - win.v0 + 1) * std::size_t(win.u1 - win.u0 + 1));
+  std::size_t count = 0;
   for (int row = win.v0; row <= win.v1; ++row) {
     const std::size_t base = std::size_t(row) * w;
     for (int col = win.u0; col <= win.u1; ++col) {
       const Eigen::Vector3f& p = pts[base + col];
-      /// NaN coordinates fail the comparison, so invalid points drop out without a test.
+      /// NaN coordinates fail the comparison, so invalid points drop out without a test;
+      /// every key is written and only those inside advance the count (no branch).
       const float d2 = detail::squared_distance(q, p);
-      if (d2 < r2) found.push_back(detail::neighbour_key(d2, int(base + col)));
+      found[count] = detail::neighbour_key(d2, int(base + col));
+      count += d2 < r2;
     }
   }
+  found.resize(count);
   detail::sort_neighbours(found, indices, sqr_distances);
 }
 

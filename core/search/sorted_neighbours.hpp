@@ -22,32 +22,49 @@ inline std::uint64_t neighbour_key(float sqr_distance, int index) {
 }
 
 /// Orders `keys` (gathered in increasing index order) by distance, ties by index. Large sets
-/// take a stable LSD radix sort on the distance bits (three 11-bit digits, a digit shared by
-/// all keys skipped): linear time, and stability keeps the index order within equal distances.
+/// are distributed into as many buckets as keys by their distance scaled to the largest
+/// (a monotone map, so a bucket's keys all precede the next bucket's), then one insertion pass
+/// orders the few keys within each bucket: a neighbourhood's squared distances spread almost
+/// evenly over [0, r²) (a surface's area within distance ρ grows as ρ²), so this is linear
+/// time, and the full keys make the order exactly the lexicographic one.
 inline void sort_neighbours(std::vector<std::uint64_t>& keys, std::vector<int>& indices,
                             std::vector<float>& sqr_distances) {
-  if (keys.size() < 64) {
+  const std::size_t n = keys.size();
+  if (n < 16) {
     std::sort(keys.begin(), keys.end());
   } else {
-    thread_local std::vector<std::uint64_t> scratch;
-    scratch.resize(keys.size());
-    for (const int shift : {32, 43, 54}) {
-      std::uint32_t count[2048] = {};
-      for (const std::uint64_t k : keys) ++count[(k >> shift) & 2047];
-      if (count[(keys[0] >> shift) & 2047] == keys.size()) continue;
-      std::uint32_t sum = 0;
-      for (std::uint32_t& c : count) {
-        const std::uint32_t n = c;
-        c = sum;
-        sum += n;
+    std::uint32_t largest = 0;
+    for (const std::uint64_t k : keys) largest = std::max(largest, std::uint32_t(k >> 32));
+    float max_d2;
+    std::memcpy(&max_d2, &largest, 4);
+    /// All distances 0: the keys are in index order already.
+    if (max_d2 > 0.0f) {
+      thread_local std::vector<std::uint64_t> scratch;
+      thread_local std::vector<std::uint32_t> start;
+      scratch.resize(n);
+      start.assign(n + 1, 0);
+      const float scale = float(n) / max_d2;
+      const auto bucket = [&](std::uint64_t k) {
+        const std::uint32_t bits = std::uint32_t(k >> 32);
+        float d2;
+        std::memcpy(&d2, &bits, 4);
+        return std::min(std::size_t(d2 * scale), n - 1);
+      };
+      for (const std::uint64_t k : keys) ++start[bucket(k) + 1];
+      for (std::size_t b = 1; b <= n; ++b) start[b] += start[b - 1];
+      for (const std::uint64_t k : keys) scratch[start[bucket(k)]++] = k;
+      for (std::size_t j = 1; j < n; ++j) {
+        const std::uint64_t k = scratch[j];
+        std::size_t i = j;
+        for (; i > 0 && scratch[i - 1] > k; --i) scratch[i] = scratch[i - 1];
+        scratch[i] = k;
       }
-      for (const std::uint64_t k : keys) scratch[count[(k >> shift) & 2047]++] = k;
       keys.swap(scratch);
     }
   }
-  indices.resize(keys.size());
-  sqr_distances.resize(keys.size());
-  for (std::size_t j = 0; j < keys.size(); ++j) {
+  indices.resize(n);
+  sqr_distances.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
     const std::uint32_t bits = std::uint32_t(keys[j] >> 32);
     std::memcpy(&sqr_distances[j], &bits, 4);
     indices[j] = int(std::uint32_t(keys[j]));
