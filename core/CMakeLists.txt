@@ -23,7 +23,9 @@ set_source_files_properties(features/pair_bins.cpp PROPERTIES
 # quotients of the branch not taken (no FP traps: values and rounding are unchanged).
 set_source_files_properties(normals/smallest_eigenpairs.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
-# The batched eigen solve's square roots vectorize only without errno (never read here).
-set_source_files_properties(normals/lane_planes.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# The batched eigen solve's and the run windows' square roots vectorize only without errno
+# (never read here).
+set_source_files_properties(normals/lane_planes.cpp normals/run_moments.cpp
+  PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 install(TARGETS kinsim_core EXPORT kinsimTargets)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/core FILES_MATCHING PATTERN "*.hpp")

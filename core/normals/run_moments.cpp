@@ -41,14 +41,64 @@ namespace {
 /// float rounding of r and q (the float distance test accepts points a few ulps beyond r).
 constexpr double kWindowSlack = 1.0;
 
-/// Half-extent (pixels) along one image axis of where the r-ball around q can project. For
-/// p = q + d, |d| ≤ r: |p_x/p_z − q_x/q_z| = |q_z·d_x − q_x·d_z| / (p_z·q_z)
-/// ≤ r·√(q_x² + q_z²) / ((q_z − r)·q_z) (Cauchy–Schwarz, p_z ≥ q_z − r). Negative when the
-/// ball reaches the camera plane.
-double half_extent(double focal, double lateral, double z, double r) {
-  const double zr = z - r;
-  if (!(zr > 0.0)) return -1.0;
-  return std::abs(focal) * r * std::sqrt(lateral * lateral + z * z) / (z * zr);
+/// Per lane, the bounds of where the r-ball around q can project. Half-extent along one image
+/// axis: for p = q + d, |d| ≤ r: |p_x/p_z − q_x/q_z| = |q_z·d_x − q_x·d_z| / (p_z·q_z)
+/// ≤ r·√(q_x² + q_z²) / ((q_z − r)·q_z) (Cauchy–Schwarz, p_z ≥ q_z − r); no finite bound when
+/// the ball reaches the camera plane. Written on vector types so that the lanes vectorize.
+struct LaneBounds {
+  alignas(64) long long c0[kRunLanes], c1[kRunLanes], r0[kRunLanes], r1[kRunLanes];
+  alignas(64) long long state[kRunLanes];  ///< 0: invalid query, 1: bounded, 2: unbounded
+};
+
+/// Eight lanes of double, and the matching integers.
+using D8 = double __attribute__((vector_size(8 * sizeof(double))));
+using L8 = long long __attribute__((vector_size(8 * sizeof(long long))));
+using F8 = float __attribute__((vector_size(8 * sizeof(float))));
+
+__attribute__((always_inline)) inline D8 sqrt8(D8 v) {
+  double t[8];
+  std::memcpy(t, &v, sizeof t);
+  for (double& x : t) x = std::sqrt(x);
+  std::memcpy(&v, t, sizeof v);
+  return v;
+}
+/// floor and ceil of values well inside the integer range (NaN lanes give garbage, masked).
+__attribute__((always_inline)) inline L8 floor8(D8 v) {
+  const L8 t = __builtin_convertvector(v, L8);
+  return t - (__builtin_convertvector(t, D8) > v ? 1LL : 0LL);
+}
+__attribute__((always_inline)) inline L8 ceil8(D8 v) {
+  const L8 t = __builtin_convertvector(v, L8);
+  return t + (__builtin_convertvector(t, D8) < v ? 1LL : 0LL);
+}
+
+KINSIM_SIMD_CLONES
+void lane_bounds(const float* qx, const float* qy, const float* qz, const Intrinsics& k,
+                 double slack, double r, double width, double height, LaneBounds& out) {
+  const double afx = std::abs(k.fx) * r, afy = std::abs(k.fy) * r;
+  for (int h = 0; h < kRunLanes; h += 8) {
+    F8 fx, fy, fz;
+    std::memcpy(&fx, qx + h, sizeof fx);
+    std::memcpy(&fy, qy + h, sizeof fy);
+    std::memcpy(&fz, qz + h, sizeof fz);
+    const D8 x = __builtin_convertvector(fx, D8), y = __builtin_convertvector(fy, D8),
+             z = __builtin_convertvector(fz, D8);
+    /// NaN in any coordinate (an invalid point or the row's padding) makes the sum NaN.
+    const L8 finite = x - x + (y - y) + (z - z) == 0.0;
+    const D8 zr = z - r;
+    const D8 hu = afx * sqrt8(x * x + z * z) / (z * zr);
+    const D8 hv = afy * sqrt8(y * y + z * z) / (z * zr);
+    const L8 bounded = (zr > 0.0) & (hu < width) & (hv < height);
+    const D8 pu = k.fx * x / z + k.cx, pv = k.fy * y / z + k.cy;
+    const L8 c0 = floor8(pu - hu - slack), c1 = ceil8(pu + hu + slack);
+    const L8 r0 = floor8(pv - hv - slack), r1 = ceil8(pv + hv + slack);
+    const L8 state = finite ? (bounded ? 1LL : 2LL) : 0LL;
+    std::memcpy(out.c0 + h, &c0, sizeof c0);
+    std::memcpy(out.c1 + h, &c1, sizeof c1);
+    std::memcpy(out.r0 + h, &r0, sizeof r0);
+    std::memcpy(out.r1 + h, &r1, sizeof r1);
+    std::memcpy(out.state + h, &state, sizeof state);
+  }
 }
 
 }  // namespace
@@ -66,25 +116,21 @@ RunWindow run_window(const CoordinatePlanes& planes, const Intrinsics& k, double
   /// The neighbour's pixel and the query's may each stray from their projections by the
   /// grid error; the window is placed around the query's projection, not its pixel.
   const double slack = grid_error_px + kWindowSlack;
-  const double r = radius;
   const std::size_t row = std::size_t(v) * planes.stride() + CoordinatePlanes::kPad;
-  for (int lane = 0; lane < kRunLanes && u0 + lane < planes.width(); ++lane) {
-    const std::size_t j = row + std::size_t(u0 + lane);
-    const double qx = planes.x()[j], qy = planes.y()[j], qz = planes.z()[j];
-    if (!(std::isfinite(qx) && std::isfinite(qy) && std::isfinite(qz))) continue;
-    const double hu = half_extent(k.fx, qx, qz, r), hv = half_extent(k.fy, qy, qz, r);
-    if (hu < 0.0 || hv < 0.0 || !(hu < planes.width()) || !(hv < planes.height())) {
-      unbounded |= 1u << lane;
-      continue;
-    }
-    const double pu = k.fx * qx / qz + k.cx, pv = k.fy * qy / qz + k.cy;
-    const int c0 = int(std::floor(pu - hu - slack)), c1 = int(std::ceil(pu + hu + slack));
-    const int r0 = int(std::floor(pv - hv - slack)), r1 = int(std::ceil(pv + hv + slack));
-    w.du0 = std::min(w.du0, c0 - (u0 + lane));
-    w.du1 = std::max(w.du1, c1 - (u0 + lane));
-    w.row0 = std::min(w.row0, r0);
-    w.row1 = std::max(w.row1, r1);
+  const std::size_t at = row + std::size_t(u0);
+  LaneBounds b;
+  /// Lanes past the frame's width read the right padding (NaN): invalid.
+  lane_bounds(planes.x() + at, planes.y() + at, planes.z() + at, k, slack, double(radius),
+              double(planes.width()), double(planes.height()), b);
+  for (int lane = 0; lane < kRunLanes; ++lane) {
+    if (b.state[lane] == 2) unbounded |= 1u << lane;
+    if (b.state[lane] != 1) continue;
+    w.du0 = std::min(w.du0, int(b.c0[lane]) - (u0 + lane));
+    w.du1 = std::max(w.du1, int(b.c1[lane]) - (u0 + lane));
+    w.row0 = std::min(w.row0, int(b.r0[lane]));
+    w.row1 = std::max(w.row1, int(b.r1[lane]));
   }
+
   /// Clipped to the frame's rows, and to offsets at which some lane still sees a column of the
   /// frame (lane k sees column u0 + k + du), which keeps every load inside the padding.
   w.row0 = std::max(w.row0, 0);
