@@ -65,6 +65,73 @@ void candidate_row_turn(const float* p, const float* c, const float* np, const f
   }
 }
 
+/// Whether some pixel x in (u, reach] of a row with depths `depths` holds a surface nearer than
+/// z whose projector shadow reaches pixel u: x - u <= fb (1/zo - 1/z) + margin, evaluated as
+/// zo ((x - u - margin) / fb + 1/z) <= 1 for 0 < zo < z (one multiplication a pixel; NaN
+/// compares false). Blocks of sixteen pixels are tested without branches, so they vectorize.
+KINSIM_SIMD_CLONES
+bool shadow_caster(const float* depths, int u, int reach, float z, float inv_fb, int margin) {
+  const float inv_z = 1 / z;
+  for (int x0 = u + 1; x0 <= reach; x0 += 16) {
+    const int x1 = std::min(reach, x0 + 15);
+    int hit = 0;
+    for (int x = x0; x <= x1; ++x) {
+      const float zo = depths[x];
+      const float k = float(x - u - margin) * inv_fb + inv_z;
+      hit |= int(zo < z) & int(zo * k <= 1.0f);
+    }
+    if (hit) return true;
+  }
+  return false;
+}
+
+/// The 8-neighbour explanation of pixel i (off the border): the current surface seen at a
+/// neighbour before, or the previous one seen at a neighbour now, at the same depth and (with
+/// normals) not turned. The neighbours' values are gathered into lanes, one per neighbour, and
+/// tested together; the arithmetic is the scalar test's, Eigen's dot order (x + (y + z))
+/// included.
+KINSIM_SIMD_CLONES
+bool nearby_8(const Eigen::Vector3f* prev, const Eigen::Vector3f* cur,
+              const Eigen::Vector3f* prev_n, const Eigen::Vector3f* cur_n, const float* prev_c,
+              const float* cur_c, std::size_t i, int width,
+              const DepthChangeThreshold::Polynomial& limit, float cos_angle, float max_curvature) {
+  const std::ptrdiff_t w = width;
+  const std::ptrdiff_t offsets[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+  const float zp = prev[i].z(), zc = cur[i].z();
+  float zpk[8], zck[8];
+  for (int j = 0; j < 8; ++j) {
+    const std::size_t k = std::size_t(std::ptrdiff_t(i) + offsets[j]);
+    zpk[j] = prev[k].z(), zck[j] = cur[k].z();
+  }
+  const auto same_depth = [&](float za, float zb) {
+    return int(std::abs(zb - za) <= limit(za > zb ? za : zb));
+  };
+  int found = 0;
+  if (!prev_n) {
+    for (int j = 0; j < 8; ++j) found |= same_depth(zpk[j], zc) | same_depth(zp, zck[j]);
+    return found != 0;
+  }
+  float pnx[8], pny[8], pnz[8], cnx[8], cny[8], cnz[8], pck[8], cck[8];
+  for (int j = 0; j < 8; ++j) {
+    const std::size_t k = std::size_t(std::ptrdiff_t(i) + offsets[j]);
+    pnx[j] = prev_n[k].x(), pny[j] = prev_n[k].y(), pnz[j] = prev_n[k].z();
+    cnx[j] = cur_n[k].x(), cny[j] = cur_n[k].y(), cnz[j] = cur_n[k].z();
+    pck[j] = prev_c[k], cck[j] = cur_c[k];
+  }
+  const Eigen::Vector3f np = prev_n[i], nc = cur_n[i];
+  const int tp = prev_c[i] <= max_curvature, tc = cur_c[i] <= max_curvature;
+  for (int j = 0; j < 8; ++j) {
+    // The current surface seen at neighbour k before, or the previous one seen at k now.
+    const float dot_from = pnx[j] * nc.x() + (pny[j] * nc.y() + pnz[j] * nc.z());
+    const float dot_to = np.x() * cnx[j] + (np.y() * cny[j] + np.z() * cnz[j]);
+    const int turned_from = tc & int(pck[j] <= max_curvature) & int(dot_from < cos_angle);
+    const int turned_to = tp & int(cck[j] <= max_curvature) & int(dot_to < cos_angle);
+    found |=
+        (same_depth(zpk[j], zc) & (turned_from ^ 1)) | (same_depth(zp, zck[j]) & (turned_to ^ 1));
+  }
+  return found != 0;
+}
+
 /// The explanations that clear a candidate, pixel by pixel: few pixels are candidates.
 struct Explanation {
   DepthChangeThreshold::Polynomial limit;
@@ -114,62 +181,49 @@ struct Explanation {
   /// nearby() for the 8-neighbourhood of a pixel off the border, without branches: all 16
   /// comparisons, combined with bitwise operators (a candidate's outcome is unpredictable).
   bool nearby_interior(std::size_t i) const {
-    const std::ptrdiff_t w = width;
-    const std::ptrdiff_t offsets[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
-    const float zp = prev[i].z(), zc = cur[i].z();
-    int found = 0;
-    if (!prev_n) {
-      for (const std::ptrdiff_t o : offsets) {
-        const std::size_t k = std::size_t(std::ptrdiff_t(i) + o);
-        found |= int(same_depth(prev[k].z(), zc)) | int(same_depth(zp, cur[k].z()));
-      }
-      return found != 0;
-    }
-    const Eigen::Vector3f np = prev_n[i], nc = cur_n[i];
-    const int tp = prev_c[i] <= max_curvature, tc = cur_c[i] <= max_curvature;
-    for (const std::ptrdiff_t o : offsets) {
-      const std::size_t k = std::size_t(std::ptrdiff_t(i) + o);
-      // The current surface seen at neighbour k before, or the previous one seen at k now.
-      const int turned_from =
-          tc & int(prev_c[k] <= max_curvature) & int(prev_n[k].dot(nc) < cos_angle);
-      const int turned_to = tp & int(cur_c[k] <= max_curvature) & int(np.dot(cur_n[k]) < cos_angle);
-      found |= (int(same_depth(prev[k].z(), zc)) & (turned_from ^ 1)) |
-               (int(same_depth(zp, cur[k].z())) & (turned_to ^ 1));
-    }
-    return found != 0;
+    return nearby_8(prev, cur, prev_n, cur_n, prev_c, cur_c, i, width, limit, cos_angle,
+                    max_curvature);
   }
 
-  /// Pixel u of row v, at depth z in one frame, has no return in the other, `points`, because
-  /// a nearer surface there stands between it and the projector (at +x): it lies in that
-  /// surface's projector shadow, f b (1/z' - 1/z) pixels wide, widened by the correlation
-  /// window's dropouts beside the edge.
-  bool shadowed(const Eigen::Vector3f* points, int u, int v, float z) const {
+  /// Pixel u of a row, at depth z in one frame, has no return in the other, whose depths along
+  /// that row are `depths`, because a nearer surface there stands between it and the projector
+  /// (at +x): it lies in that surface's projector shadow, f b (1/z' - 1/z) pixels wide, widened
+  /// by the correlation window's dropouts beside the edge.
+  bool shadowed(const float* depths, int u, float z) const {
     if (!(shadow_fb > 0)) return false;
-    const Eigen::Vector3f* row = points + std::size_t(v) * width;
     // No surface nearer than the Kinect's nearest return (0.5 m, OpenNI) casts a wider shadow.
     constexpr float kNearest = 0.5f;
     const int reach =
         std::min(width - 1, u + int(shadow_fb * (1 / kNearest - 1 / z)) + shadow_margin_px);
-    // x - u <= fb (1/zo - 1/z) + margin  <=>  zo ((x - u - margin) / fb + 1/z) <= 1, for
-    // 0 < zo < z: one multiplication a pixel.
-    const float inv_fb = 1 / shadow_fb;
-    for (int x = u + 1; x <= reach; ++x) {
-      const float zo = row[x].z();
-      const float k = float(x - u - shadow_margin_px) * inv_fb + 1 / z;
-      if (zo < z && zo * k <= 1.0f) return true;  // NaN compares false
-    }
-    return false;
+    return shadow_caster(depths, u, reach, z, 1 / shadow_fb, shadow_margin_px);
   }
 
-  /// Clears the candidates of row v that an explanation accounts for.
-  void apply(int v, std::uint8_t* flags) const {
+  /// Clears the candidates of row v that an explanation accounts for; `depths` is scratch for
+  /// the row's depths in both frames (2·width floats).
+  void apply(int v, std::uint8_t* flags, float* depths) const {
     const std::size_t row = std::size_t(v) * width;
+    bool gathered = false;
+    float* prev_z = depths;
+    float* cur_z = depths + width;
     for (int u = 0; u < width; ++u) {
+      // Candidates are few: skip eight clear pixels at a time.
+      if (u + 8 <= width) {
+        std::uint64_t word;
+        std::memcpy(&word, flags + u, 8);
+        if (word == 0) {
+          u += 7;
+          continue;
+        }
+      }
       if (!flags[u]) continue;
       const float zp = prev[row + u].z(), zc = cur[row + u].z();
       const bool pv = !std::isnan(zp), cv = !std::isnan(zc);
       // A return regained from, or lost to, a nearer surface's projector shadow.
-      if (pv != cv && (cv ? shadowed(prev, u, v, zc) : shadowed(cur, u, v, zp)))
+      if (pv != cv && !gathered) {
+        for (int x = 0; x < width; ++x) prev_z[x] = prev[row + x].z(), cur_z[x] = cur[row + x].z();
+        gathered = true;
+      }
+      if (pv != cv && (cv ? shadowed(prev_z, u, zc) : shadowed(cur_z, u, zp)))
         flags[u] = 0;
       else if (search_px > 0 && nearby(u, v))
         flags[u] = 0;
@@ -268,7 +322,9 @@ void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_
                              prev_c + i, cur_c + i, W, test, out);
         else
           candidate_row(p, c, W, test, out);
-        why.apply(int(v), out);
+        thread_local std::vector<float> depths;
+        depths.resize(2 * std::size_t(W));
+        why.apply(int(v), out, depths.data());
       },
       kRowGrain);
   row_counts_.resize(2 * std::size_t(H));
