@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/huge_pages.hpp"
 #include "common/parallel.hpp"
 #include "core/normals/covariance.hpp"
 #include "core/normals/eigen33.hpp"
@@ -61,9 +62,12 @@ void pcl_order_normal(const OrganizedCloud& cloud, const OrganizedWindowSearch& 
 /// neighbourhoods, normals seen edge-on) are recomputed in PCL's order and precision. Rows are
 /// spread over the threads; every point's result depends on its neighbourhood alone.
 NormalCloud organized_exact_normals(const OrganizedCloud& cloud, float radius, int threads) {
+  /// Frame-sized results in huge pages: fresh 4 KB pages fault one by one on first touch.
   NormalCloud out;
-  out.normals.assign(cloud.size(), Eigen::Vector3f::Constant(kNaN));
-  out.curvature.assign(cloud.size(), kNaN);
+  out.normals = huge_page_vector<Eigen::Vector3f>(cloud.size());
+  std::fill(out.normals.begin(), out.normals.end(), Eigen::Vector3f::Constant(kNaN));
+  out.curvature = huge_page_vector<float>(cloud.size());
+  std::fill(out.curvature.begin(), out.curvature.end(), kNaN);
   const CoordinatePlanes planes(cloud);
   const OrganizedWindowSearch search(cloud);
   const std::size_t stride = planes.stride();

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include "common/huge_pages.hpp"
 #include "common/simd.hpp"
 #include "core/search/sorted_neighbours.hpp"
 
@@ -21,7 +22,10 @@ CoordinatePlanes::CoordinatePlanes(const OrganizedCloud& cloud)
               (std::size_t(cloud.width) + kRunLanes - 1) / kRunLanes * kRunLanes +
               std::size_t(kPad)) {
   const std::size_t plane = stride_ * std::size_t(height_);
-  storage_ = std::make_unique<float[]>(3 * plane);
+  /// Uninitialized (every entry is written below) and in huge pages where the kernel offers
+  /// them: a VGA frame's planes span a thousand 4 KB pages, each a fault on first touch.
+  storage_.reset(new float[3 * plane]);
+  advise_huge_pages(storage_.get(), 3 * plane * sizeof(float));
   float* x = storage_.get();
   float* y = x + plane;
   float* z = y + plane;
