@@ -124,20 +124,30 @@ std::optional<GoldenDifference> hashed_difference(const json& golden, const json
 }
 
 json experiment_golden(const json& result) {
-  json out = result;
-  if (out.contains("metrics") && out["metrics"].is_object()) {
-    json kept = json::object();
-    for (auto it = out["metrics"].begin(); it != out["metrics"].end(); ++it)
+  // What a reviewer compares: the figures and the targets, not the run's timings, its
+  // per-sample details or how long it took.
+  json out = json::object();
+  for (const char* key : {"experiment", "targets", "met", "seed", "full", "golden"})
+    if (result.contains(key)) out[key] = result[key];
+  json kept = json::object();
+  if (result.contains("metrics") && result["metrics"].is_object())
+    for (auto it = result["metrics"].begin(); it != result["metrics"].end(); ++it)
       if (!timing_metric(it.key())) kept[it.key()] = it.value();
-    out["metrics"] = kept;
-  }
+  out["metrics"] = kept;
   return out;
 }
 
 std::optional<GoldenDifference> experiment_difference(const json& golden, const json& now,
                                                       double accuracy) {
   const json g = experiment_golden(golden), n = experiment_golden(now);
+  // Whether a frame-rate target is met depends on the machine and its load, not on the code's
+  // results: such an experiment's "met" is not part of its golden record.
+  bool timed = false;
+  if (g.contains("targets") && g["targets"].is_object())
+    for (auto it = g["targets"].begin(); it != g["targets"].end(); ++it)
+      timed |= timing_metric(it.key());
   for (const char* key : {"experiment", "met", "targets"}) {
+    if (timed && std::string(key) == "met") continue;
     const json a = g.contains(key) ? g[key] : json(), b = n.contains(key) ? n[key] : json();
     if (auto d = first_difference(a, b, exact_rule())) {
       d->path = d->path.empty() ? key : std::string(key) + "." + d->path;

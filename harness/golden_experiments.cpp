@@ -1,12 +1,11 @@
-/// Experiments' accuracies as golden cases. An experiment joins with one line in
-/// experiment_cases(), e.g.
-///   cases.push_back(experiment_case("caran", false, 0.02, run_caran_experiment));
-/// where run_caran_experiment(dir, threads) is what `kinsim experiment caran --out DIR` runs.
+/// Experiments' accuracies as golden cases: every experiment `kinsim experiment` knows is one
+/// case, run as `kinsim experiment NAME --out DIR` runs it (default subset, seed 1).
 
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "harness/experiment.hpp"
 #include "harness/golden_case.hpp"
 
 namespace kinsim::cli {
@@ -43,8 +42,21 @@ GoldenCase experiment_case(const std::string& name, bool fast, double accuracy,
 }
 
 std::vector<GoldenCase> experiment_cases() {
+  // Accuracies and rates are fractions of a few hundred samples or frames: 0.02 absorbs a
+  // sample or two flipping where another CPU rounds a descriptor differently.
+  constexpr double kAccuracy = 0.02;
   std::vector<GoldenCase> cases;
-  // The experiments (caran, shapes, retrieval, tabletop, online) are added here.
+  for (const ExperimentDefinition& e : experiments())
+    cases.push_back(experiment_case(e.name, false, kAccuracy,
+                                    [&e](const std::filesystem::path& dir, int threads) {
+                                      ExperimentOptions options;
+                                      options.out = dir;
+                                      options.threads = threads;
+                                      options.progress = false;
+                                      ExperimentResult result = e.run(options);
+                                      result.name = e.name;
+                                      write_experiment_result(options, result, 0.0);
+                                    }));
   return cases;
 }
 
