@@ -15,3 +15,6 @@ target_link_libraries(kinsim_recognition PUBLIC kinsim::core kinsim::common Eige
 install(TARGETS kinsim_recognition EXPORT kinsimTargets)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/recognition
   FILES_MATCHING PATTERN "*.hpp")
+# The dense SVM kernel is cloned for AVX-512 / AVX2 / baseline: no fused multiply-adds, so
+# every clone gives the same bits (as in core/).
+set_source_files_properties(svm/dense_rbf_machines.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -18,6 +18,7 @@
 #include <libsvm/svm.h>
 
 #include "common/parallel.hpp"
+#include "recognition/svm/dense_rbf_machines.hpp"
 
 namespace kinsim::recognition {
 
@@ -52,6 +53,12 @@ struct FeatureScaling {
       s.scale[d] = range > 0 ? 1.0f / range : 0.0f;
     }
     return s;
+  }
+
+  /// The scaled feature as libsvm sees it (double, then rounded to float).
+  void scale_into(const float* feature, float* out) const {
+    for (std::size_t d = 0; d < scale.size(); ++d)
+      out[d] = static_cast<float>(static_cast<double>(feature[d] - offset[d]) * scale[d]);
   }
 
   /// Appends the scaled non-zero entries of `feature` as libsvm nodes, then the terminator.
@@ -168,6 +175,7 @@ struct SvmClassifier::Model {
   std::vector<int> sorted_labels;
   SvmParameters parameters;
   SvmCrossValidation cross_validation;
+  DenseRbfMachines dense;
 };
 
 SvmClassifier::SvmClassifier() = default;
@@ -182,6 +190,25 @@ void read_labels(svm_model* svm, std::vector<int>& svm_labels, std::vector<int>&
   svm_get_labels(svm, svm_labels.data());
   sorted = svm_labels;
   std::sort(sorted.begin(), sorted.end());
+}
+
+/// libsvm's support vectors (sparse nodes, 1-based indices) and coefficients as dense arrays.
+DenseRbfMachines dense_machines(const svm_model& m, std::size_t dims) {
+  RbfMachineData d;
+  d.dims = dims;
+  d.gamma = m.param.gamma;
+  d.classes = m.nr_class;
+  d.class_support.assign(m.nSV, m.nSV + m.nr_class);
+  const std::size_t support = static_cast<std::size_t>(m.l);
+  d.support.assign(support * dims, 0.0f);
+  for (std::size_t s = 0; s < support; ++s)
+    for (const svm_node* n = m.SV[s]; n->index != -1; ++n)
+      if (n->index >= 1 && static_cast<std::size_t>(n->index) <= dims)
+        d.support[s * dims + static_cast<std::size_t>(n->index - 1)] = static_cast<float>(n->value);
+  for (int k = 0; k + 1 < m.nr_class; ++k)
+    d.coefficients.insert(d.coefficients.end(), m.sv_coef[k], m.sv_coef[k] + m.l);
+  d.rho.assign(m.rho, m.rho + m.nr_class * (m.nr_class - 1) / 2);
+  return DenseRbfMachines(d);
 }
 
 }  // namespace
@@ -225,8 +252,8 @@ SvmClassifier SvmClassifier::train(const FeatureRows& features, const std::vecto
       ModelPtr m(svm_train(&view->problem, &param));
       std::size_t hits = 0;
       for (std::size_t i : test_set) {
-        const double predicted = svm_predict(m.get(), model->data->nodes.data() +
-                                                          model->data->starts[i]);
+        const double predicted =
+            svm_predict(m.get(), model->data->nodes.data() + model->data->starts[i]);
         hits += static_cast<int>(predicted) == labels[i];
       }
       correct[task] = hits;
@@ -237,10 +264,9 @@ SvmClassifier SvmClassifier::train(const FeatureRows& features, const std::vecto
       cv.grid[g].accuracy = static_cast<double>(hits) / static_cast<double>(labels.size());
     }
     // Ties go to the smallest C, then the smallest gamma: the smoothest boundary that fits.
-    const auto best = std::max_element(cv.grid.begin(), cv.grid.end(),
-                                       [](const SvmGridPoint& a, const SvmGridPoint& b) {
-                                         return a.accuracy < b.accuracy;
-                                       });
+    const auto best = std::max_element(
+        cv.grid.begin(), cv.grid.end(),
+        [](const SvmGridPoint& a, const SvmGridPoint& b) { return a.accuracy < b.accuracy; });
     cv.best = best->parameters;
     cv.best_accuracy = best->accuracy;
   }
@@ -254,6 +280,7 @@ SvmClassifier SvmClassifier::train(const FeatureRows& features, const std::vecto
   model->svm.reset(svm_train(&view->problem, &param));
   model->parameters = cv.best;
   read_labels(model->svm.get(), model->svm_labels, model->sorted_labels);
+  model->dense = dense_machines(*model->svm, model->dims);
 
   SvmClassifier classifier;
   classifier.model_ = std::move(model);
@@ -261,28 +288,31 @@ SvmClassifier SvmClassifier::train(const FeatureRows& features, const std::vecto
 }
 
 SvmPrediction SvmClassifier::predict(const float* feature) const {
-  std::vector<svm_node> nodes;
-  model_->scaling.append_nodes(feature, nodes);
+  thread_local std::vector<float> scaled;
+  thread_local std::vector<int> votes;
+  thread_local DenseRbfMachines::Scratch scratch;
+  scaled.resize(model_->dims);
+  model_->scaling.scale_into(feature, scaled.data());
+  const int won = model_->dense.vote(scaled.data(), votes, scratch);
   const std::size_t k = model_->svm_labels.size();
-  std::vector<double> decision(k * (k - 1) / 2);
-  const int label = static_cast<int>(svm_predict_values(model_->svm.get(), nodes.data(),
-                                                        decision.data()));
-  // libsvm orders the pairwise machines (i, j), i < j, in its own label order; a positive
-  // value is a vote for i.
-  std::vector<int> votes(k, 0);
-  std::size_t p = 0;
-  for (std::size_t i = 0; i < k; ++i)
-    for (std::size_t j = i + 1; j < k; ++j) ++votes[decision[p++] > 0 ? i : j];
-  const auto at = std::find(model_->svm_labels.begin(), model_->svm_labels.end(), label);
-  const int won = votes[static_cast<std::size_t>(at - model_->svm_labels.begin())];
-  return {label, k > 1 ? static_cast<double>(won) / static_cast<double>(k - 1) : 1.0};
+  return {
+      model_->svm_labels[static_cast<std::size_t>(won)],
+      k > 1 ? static_cast<double>(votes[static_cast<std::size_t>(won)]) / static_cast<double>(k - 1)
+            : 1.0};
 }
 
-std::vector<SvmPrediction> SvmClassifier::predict(const FeatureRows& features,
-                                                 int threads) const {
+int SvmClassifier::predict_libsvm(const float* feature) const {
+  std::vector<svm_node> nodes;
+  model_->scaling.append_nodes(feature, nodes);
+  return static_cast<int>(svm_predict(model_->svm.get(), nodes.data()));
+}
+
+std::vector<SvmPrediction> SvmClassifier::predict(const FeatureRows& features, int threads) const {
   std::vector<SvmPrediction> out(features.rows());
-  kinsim::parallel_for(features.rows(), threads,
-                       [&](std::size_t i) { out[i] = predict(features.row(i)); });
+  // Chunks of 8 rows: one task per sample costs more to schedule than 64 samples to classify.
+  kinsim::parallel_for_chunks(features.rows(), threads, 8, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) out[i] = predict(features.row(i));
+  });
   return out;
 }
 
@@ -326,9 +356,7 @@ std::string SvmClassifier::serialize() const {
 SvmClassifier SvmClassifier::deserialize(const std::string& text) {
   std::istringstream in(text);
   std::string line, word;
-  auto fail = [](const std::string& what) {
-    throw std::runtime_error("SVM model: " + what);
-  };
+  auto fail = [](const std::string& what) { throw std::runtime_error("SVM model: " + what); };
   if (!std::getline(in, line) || line != kMagic) fail("not a kinsim SVM model (first line)");
   auto model = std::make_unique<Model>();
   if (!(in >> word >> model->dims) || word != "dims") fail("expected 'dims N'");
@@ -344,8 +372,8 @@ SvmClassifier SvmClassifier::deserialize(const std::string& text) {
   if (!(in >> word >> model->parameters.gamma) || word != "gamma") fail("expected 'gamma'");
   if (!(in >> word) || word != "cv_accuracy") fail("expected 'cv_accuracy'");
   if (!(in >> word)) fail("expected a cv_accuracy value");
-  cv_accuracy = word == "nan" || word == "-nan" ? std::numeric_limits<double>::quiet_NaN()
-                                                : std::stod(word);
+  cv_accuracy =
+      word == "nan" || word == "-nan" ? std::numeric_limits<double>::quiet_NaN() : std::stod(word);
   std::getline(in, line);
   if (!std::getline(in, line) || line != "libsvm") fail("expected the libsvm section");
   std::ostringstream rest;
@@ -359,6 +387,7 @@ SvmClassifier SvmClassifier::deserialize(const std::string& text) {
   model->svm.reset(svm_load_model(file.path().c_str()));
   if (!model->svm) fail("the libsvm section does not parse");
   read_labels(model->svm.get(), model->svm_labels, model->sorted_labels);
+  model->dense = dense_machines(*model->svm, model->dims);
   model->cross_validation.best = model->parameters;
   model->cross_validation.best_accuracy = cv_accuracy;
   SvmClassifier classifier;

@@ -61,8 +61,12 @@ class SvmClassifier {
   static SvmClassifier train(const FeatureRows& features, const std::vector<int>& labels,
                              const SvmTrainingOptions& options = {});
 
+  /// The decision functions evaluated densely (DenseRbfMachines): the same labels and votes
+  /// as libsvm's svm_predict up to float rounding of the kernel distances.
   SvmPrediction predict(const float* feature) const;
   std::vector<SvmPrediction> predict(const FeatureRows& features, int threads = 0) const;
+  /// libsvm's own svm_predict on sparse nodes: the reference the dense path is tested against.
+  int predict_libsvm(const float* feature) const;
 
   std::size_t dims() const;
   const std::vector<int>& labels() const;  ///< the distinct training labels, ascending

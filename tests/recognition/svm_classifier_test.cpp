@@ -1,5 +1,6 @@
 #include "recognition/svm/svm_classifier.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -86,6 +87,60 @@ TEST(SvmClassifier, SerializedModelPredictsTheSame) {
     EXPECT_EQ(back.predict(test.row(i)).confidence, svm.predict(test.row(i)).confidence);
   }
   EXPECT_EQ(back.serialize(), svm.serialize());
+}
+
+/// Seven overlapping Gaussian blobs in 40 dimensions: many support vectors, every pairwise
+/// machine busy, so the dense decision functions are checked on all of libsvm's bookkeeping.
+void blobs(std::size_t per_class, std::uint64_t seed, FeatureRows& x, std::vector<int>& y) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> spread(0.0f, 1.0f);
+  constexpr std::size_t kDims = 40;
+  x = FeatureRows(kDims);
+  y.clear();
+  for (int c = 0; c < 7; ++c)
+    for (std::size_t i = 0; i < per_class; ++i) {
+      float row[kDims];
+      for (std::size_t d = 0; d < kDims; ++d)
+        row[d] = spread(rng) + (d % 7 == std::size_t(c) ? 1.5f : 0.0f);
+      x.push_back(row, row + kDims);
+      y.push_back(3 * (6 - c));  // libsvm's label order is not the sorted one
+    }
+}
+
+TEST(SvmClassifier, DensePredictionGivesLibsvmLabelsOnRandomInputs) {
+  FeatureRows x;
+  std::vector<int> y;
+  blobs(60, 6, x, y);
+  SvmTrainingOptions options;
+  options.log2_c = {2};
+  options.log2_gamma = {-4};
+  const SvmClassifier trained = SvmClassifier::train(x, y, options);
+  ASSERT_GT(trained.support_vectors(), 200u);
+  const SvmClassifier loaded = SvmClassifier::deserialize(trained.serialize());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<float> wide(-4.0f, 5.5f);  // beyond the training range too
+  std::uniform_int_distribution<std::size_t> pick(0, x.rows() - 1);
+  std::normal_distribution<float> jitter(0.0f, 0.3f);
+  FeatureRows inputs(x.dims);
+  for (int i = 0; i < 1500; ++i) {
+    std::vector<float> row(x.dims);
+    const float* near = x.row(pick(rng));
+    for (std::size_t d = 0; d < x.dims; ++d) row[d] = i % 2 ? wide(rng) : near[d] + jitter(rng);
+    inputs.push_back(row.begin(), row.end());
+  }
+  std::size_t labels_seen = 0;
+  std::vector<int> seen;
+  for (const SvmClassifier* svm : {&trained, &loaded}) {
+    const std::vector<SvmPrediction> dense = svm->predict(inputs, 2);
+    for (std::size_t i = 0; i < inputs.rows(); ++i) {
+      const int reference = svm->predict_libsvm(inputs.row(i));
+      ASSERT_EQ(dense[i].label, reference) << "input " << i;
+      EXPECT_EQ(svm->predict(inputs.row(i)).label, reference);
+      if (std::find(seen.begin(), seen.end(), reference) == seen.end()) seen.push_back(reference);
+    }
+    labels_seen = seen.size();
+  }
+  EXPECT_EQ(labels_seen, 7u);  // the inputs reach every class
 }
 
 TEST(SvmClassifier, RejectsBadTrainingSetsAndModels) {
