@@ -19,15 +19,16 @@ nlohmann::json bench_pipeline(const BenchOptions& o) {
       o.sensor.empty() ? std::vector<std::string>{"kinect-vga", "kinect-qvga"}
                        : std::vector<std::string>{o.sensor};
   const recognition::OnlinePipelineOptions options = default_online_options(o.threads);
-  Stopwatch training;
-  const recognition::SvmClassifier svm = train_online_classifier(options, o.threads);
-  const double training_s = training.seconds();
   const int classes = int(shape_class_names().size());
   const OnlineSequence ball = online_sequences(std::max(o.frames, 20) + 1).front();
   nlohmann::json out;
   std::printf("%-12s %8s %8s %8s %8s %8s %8s %8s %10s %8s\n", "sensor", "render", "noise",
               "normals", "motion", "pfh", "classify", "percept", "fps(perc)", "fps(all)");
   for (const std::string& name : sensors) {
+    Stopwatch training;
+    const recognition::SvmClassifier svm =
+        train_online_classifier(options, o.threads, false, *SensorModel::preset(name));
+    const double training_s = training.seconds();
     const OnlineRun run = run_online_sequence(online_scene(ball, name), 4, svm, classes, options);
     std::vector<double> render, noise, normals, motion, features, classify, perception, all;
     for (const OnlineFrameTimes& t : run.frames) {
@@ -57,7 +58,8 @@ nlohmann::json bench_pipeline(const BenchOptions& o) {
                  {"signatures", options.max_signatures},
                  {"descriptor", recognition::point_feature_name(options.features.kind)},
                  {"radius_m", options.features.radius},
-                 {"classifier_training_s", training_s}};
+                 {"classifier_training_s", training_s},
+                 {"support_vectors", svm.support_vectors()}};
   }
   return out;
 }

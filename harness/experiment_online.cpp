@@ -28,11 +28,7 @@ int class_index(const std::string& name) {
 ExperimentResult run_online_experiment(const ExperimentOptions& o) {
   Stopwatch clock;
   const recognition::OnlinePipelineOptions options = default_online_options(o.threads);
-  const recognition::SvmClassifier svm = train_online_classifier(options, o.threads);
   const int classes = int(shape_class_names().size());
-  if (o.progress)
-    std::fprintf(stderr, "online: classifier trained (%zu support vectors), %.1f s\n",
-                 svm.support_vectors(), clock.seconds());
   const std::vector<OnlineSequence> sequences = online_sequences(o.full ? 90 : 30);
   ExperimentResult r;
   std::string table =
@@ -40,6 +36,14 @@ ExperimentResult run_online_experiment(const ExperimentOptions& o) {
       "render |\n|---|---|---:|---:|---:|---:|---:|---:|\n";
   char line[512];
   for (const std::string sensor : {"kinect-qvga", "kinect-vga"}) {
+    // Each resolution's classifier learns from its own features (VGA windows hold four times
+    // the neighbours, with other noise).
+    const recognition::SvmClassifier svm =
+        train_online_classifier(options, o.threads, false, *SensorModel::preset(sensor));
+    if (o.progress)
+      std::fprintf(stderr, "online: %s classifier trained (%zu support vectors), %.1f s\n",
+                   sensor.c_str(), svm.support_vectors(), clock.seconds());
+    r.details["support_vectors"][sensor] = svm.support_vectors();
     std::vector<double> perception, with_render;
     nlohmann::json stages = nlohmann::json::object();
     std::vector<double> normals, motion, features, classify, render, noise;

@@ -36,7 +36,7 @@ ExperimentResult run_shapes_experiment(const ExperimentOptions& o) {
   const int classes = int(shape_class_names().size());
   // Train: seeds 1.., azimuths -30/0/30, distances 1.0-2.0 m. Test: seeds 101.., azimuths
   // -15/15 (and 45 with --full), distances between the training ones, other noise seeds.
-  const int train_per_class = o.full ? 8 : 4, test_per_class = o.full ? 6 : 3;
+  const int train_per_class = o.full ? 16 : 10, test_per_class = o.full ? 6 : 3;
   const std::vector<double> train_az{-30, 0, 30}, train_d{1.0, 1.5, 2.0};
   const std::vector<double> test_az =
       o.full ? std::vector<double>{-45, -15, 15, 45} : std::vector<double>{-15, 15};
@@ -56,12 +56,15 @@ ExperimentResult run_shapes_experiment(const ExperimentOptions& o) {
                  train_all.views, train_all.labels.size(), test.views, test.labels.size(),
                  clock.seconds());
   ShapeTrainingOptions training;
-  training.rows_per_class = o.full ? 1000 : 400;
+  training.rows_per_class = o.full ? 1200 : 600;
   training.seed = o.seed;
   training.threads = o.threads;
   const ShapeSamples train = balance_classes(train_all, classes, training.rows_per_class);
   const recognition::SvmClassifier svm = train_shape_svm(train, training);
-  const recognition::ClusterClassifier clusters = train_shape_clusters(train, training);
+  std::vector<ClusterCountScore> k_scores;
+  const recognition::ClusterClassifier clusters = train_shape_clusters(train, training, &k_scores);
+  nlohmann::json k_cv = nlohmann::json::object();
+  for (const ClusterCountScore& s : k_scores) k_cv[std::to_string(s.k)] = s.accuracy;
   if (o.progress)
     std::fprintf(stderr, "shapes: trained on %zu rows (C 2^%g, gamma 2^%g), %.1f s\n",
                  train.labels.size(), std::log2(svm.parameters().c),
@@ -109,14 +112,16 @@ ExperimentResult run_shapes_experiment(const ExperimentOptions& o) {
         {"support_vectors", svm.support_vectors()},
         {"confusion", svm_m.to_json()}}},
       {"kmeans",
-       {{"k", training.clusters},
+       {{"k", clusters.kmeans().k()},
+        {"k_cv_accuracy", k_cv},
         {"iterations", clusters.kmeans().iterations()},
         {"cluster_classes", clusters.cluster_classes()},
         {"confusion", km_m.to_json()}}}};
   char line[256];
   r.markdown =
       "Per-point classes on noisy QVGA views of unseen instances (ground truth: "
-      "harness/shape_truth.hpp).\n\n| class | SVM (PFH+FPFH+curvature) | k-means on PFH |"
+      "harness/shape_truth.hpp).\n\n| class | SVM (PFH+FPFH+curvature+multi-scale shape) | k-means "
+      "on PFH |"
       "\n|---|---|---|\n";
   for (int c = 0; c < classes; ++c) {
     std::snprintf(line, sizeof line, "| %s | %.1f%% | %.1f%% |\n",

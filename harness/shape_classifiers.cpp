@@ -36,15 +36,40 @@ recognition::SvmClassifier train_shape_svm(const ShapeSamples& train,
 }
 
 recognition::ClusterClassifier train_shape_clusters(const ShapeSamples& train,
-                                                    const ShapeTrainingOptions& options) {
+                                                    const ShapeTrainingOptions& options,
+                                                    std::vector<ClusterCountScore>* scores) {
   const recognition::FeatureRows pfh =
       feature_columns(train.features, 0, std::tuple_size<core::PfhSignature>::value);
+  const int classes = int(shape_class_names().size());
   recognition::KMeansOptions km;
-  km.k = options.clusters;
   km.seed = options.seed;
   km.threads = options.threads;
-  return recognition::ClusterClassifier::train(pfh, train.labels, int(shape_class_names().size()),
-                                               km);
+  constexpr int kFolds = 3;
+  int best_k = options.cluster_counts.front();
+  double best = -1;
+  for (int k : options.cluster_counts) {
+    std::size_t hits = 0, total = 0;
+    for (int f = 0; f < kFolds; ++f) {
+      recognition::FeatureRows fit_rows(pfh.dims), held_rows(pfh.dims);
+      std::vector<int> fit_labels, held_labels;
+      for (std::size_t r = 0; r < pfh.rows(); ++r) {
+        const bool held = train.instance[r] % kFolds == f;
+        (held ? held_rows : fit_rows).push_back(pfh.row(r), pfh.row(r) + pfh.dims);
+        (held ? held_labels : fit_labels).push_back(train.labels[r]);
+      }
+      if (held_rows.rows() == 0 || fit_rows.rows() < std::size_t(k)) continue;
+      km.k = k;
+      const auto c = recognition::ClusterClassifier::train(fit_rows, fit_labels, classes, km);
+      const std::vector<int> predicted = c.predict(held_rows, options.threads);
+      for (std::size_t r = 0; r < predicted.size(); ++r) hits += predicted[r] == held_labels[r];
+      total += predicted.size();
+    }
+    const double accuracy = total ? double(hits) / double(total) : 0.0;
+    if (scores) scores->push_back({k, accuracy});
+    if (accuracy > best) best = accuracy, best_k = k;
+  }
+  km.k = best_k;
+  return recognition::ClusterClassifier::train(pfh, train.labels, classes, km);
 }
 
 std::vector<ShapeInstanceViews> shape_instances(int per_class, std::uint64_t first_seed,
@@ -66,17 +91,19 @@ std::vector<ShapeInstanceViews> shape_instances(int per_class, std::uint64_t fir
 }
 
 recognition::SvmClassifier train_online_classifier(const recognition::OnlinePipelineOptions& o,
-                                                   int threads, bool quick) {
+                                                   int threads, bool quick,
+                                                   const SensorModel& sensor) {
   ShapeSampleOptions sample_options;
+  sample_options.sensor = sensor;
   sample_options.perception = o;
   sample_options.threads = threads;
   const ShapeSamples samples =
       quick ? render_shape_samples(shape_instances(2, 1, {-20, 20}, {1.3, 1.8}, 77), sample_options)
-            : render_shape_samples(shape_instances(3, 1, {-25, 0, 25}, {1.2, 1.6, 2.0}, 77),
+            : render_shape_samples(shape_instances(4, 1, {-25, 0, 25}, {1.2, 1.6, 2.0}, 77),
                                    sample_options);
   ShapeTrainingOptions t;
   t.log2_c = {6};
-  t.log2_gamma = {-5};
+  t.log2_gamma = {-3};
   t.threads = threads;
   return train_shape_svm(
       balance_classes(samples, int(shape_class_names().size()), quick ? 150 : 300), t);

@@ -19,9 +19,10 @@ struct ShapeTrainingOptions {
   /// Cross-validated grid of the SVM (features scaled to [0, 1]; 164 dimensions put the
   /// usual 1 / dims gamma at 2^-7).
   std::vector<double> log2_c{3, 6, 9};
-  std::vector<double> log2_gamma{-7, -5, -3};
+  std::vector<double> log2_gamma{-7, -5, -3, -1};
   int folds = 3;
-  int clusters = 14;  ///< k of the k-means (two per class)
+  /// k of the k-means: chosen from these by cross-validation over the training instances.
+  std::vector<int> cluster_counts{14, 28, 56};
   std::uint64_t seed = 1;
   int threads = 0;
 };
@@ -31,9 +32,17 @@ ShapeSamples balance_classes(const ShapeSamples& samples, int classes, int per_c
 
 recognition::SvmClassifier train_shape_svm(const ShapeSamples& train,
                                            const ShapeTrainingOptions& options);
-/// k-means on the PFH columns of the combined features.
-recognition::ClusterClassifier train_shape_clusters(const ShapeSamples& train,
-                                                    const ShapeTrainingOptions& options);
+/// One k's cross-validated accuracy (folds: training instances, so no instance is in both).
+struct ClusterCountScore {
+  int k = 0;
+  double accuracy = 0;
+};
+
+/// k-means on the PFH columns of the combined features, k chosen by 3-fold cross-validation
+/// over the training instances (ties: the smaller k); `scores` receives every k's figure.
+recognition::ClusterClassifier train_shape_clusters(
+    const ShapeSamples& train, const ShapeTrainingOptions& options,
+    std::vector<ClusterCountScore>* scores = nullptr);
 
 /// Instances of every class, seeds first_seed.., each seen from the given views.
 std::vector<ShapeInstanceViews> shape_instances(int per_class, std::uint64_t first_seed,
@@ -42,10 +51,12 @@ std::vector<ShapeInstanceViews> shape_instances(int per_class, std::uint64_t fir
                                                 std::uint64_t noise_seed);
 
 /// The classifier the online system and the demo use: trained on a few instances of every
-/// class (seeds 1..3, three views at 1.2-2.0 m, QVGA), no cross-validation (C = 2^6,
-/// gamma = 2^-5), in a few seconds on two cores. `quick` (the demo): two instances per class,
-/// two views each, 150 rows per class.
-recognition::SvmClassifier train_online_classifier(const recognition::OnlinePipelineOptions& o,
-                                                   int threads, bool quick = false);
+/// class (seeds 1..4, three views at 1.2-2.0 m) seen by `sensor` (the features at VGA differ
+/// from QVGA's: more, noisier neighbours), no cross-validation (C = 2^6, gamma = 2^-3, the
+/// values `kinsim experiment shapes` cross-validates to), in a few seconds on two cores.
+/// `quick` (the demo): two instances per class, two views each, 150 rows per class.
+recognition::SvmClassifier train_online_classifier(
+    const recognition::OnlinePipelineOptions& o, int threads, bool quick = false,
+    const SensorModel& sensor = SensorModel::kinect_qvga());
 
 }  // namespace kinsim::cli

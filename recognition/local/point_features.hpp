@@ -1,11 +1,13 @@
 #pragma once
 /// The per-point descriptors shape classes are read from: PFH (Bedkowski §4.2 clusters these),
-/// FPFH, or both with the point's curvature (the stronger classifier's input).
+/// FPFH, or PFH with the point's curvature and the multi-scale shape (multiscale_shape.hpp),
+/// with or without FPFH (the stronger classifier's input).
 
 #include <cstddef>
 #include <vector>
 
 #include "core/features/descriptors.hpp"
+#include "recognition/local/multiscale_shape.hpp"
 #include "recognition/svm/feature_rows.hpp"
 
 namespace kinsim::recognition {
@@ -13,11 +15,11 @@ namespace kinsim::recognition {
 enum class PointFeatureKind {
   kPfh,   ///< 125 PFH bins
   kFpfh,  ///< 33 FPFH bins
-  /// PFH, FPFH, the curvature λ0 / (λ0 + λ1 + λ2), then the shape of the wider (2 r)
-  /// neighbourhood: its points' covariance eigenvalues λ0, λ1 over their sum, and its normals'
-  /// scatter eigenvalues (ascending, mean of n nᵀ minus the mean normal's outer product), which
-  /// tell one bending direction (cylinder, cone) from two (sphere, torus): 164 values.
+  /// PFH, FPFH, the curvature λ0 / (λ0 + λ1 + λ2), then the multi-scale shape at r, 2 r,
+  /// 4 r: 183 values.
   kCombined,
+  /// kCombined without FPFH: 150 values.
+  kPfhShape,
 };
 
 const char* point_feature_name(PointFeatureKind kind);
@@ -33,7 +35,7 @@ struct PointFeatureOptions {
 };
 
 /// One row per entry of `indices` (valid points with finite normals; `curvature` per point of
-/// the cloud, read only for kCombined).
+/// the cloud, read only for kCombined and kPfhShape).
 FeatureRows point_features(const core::DescriptorInput& in, const std::vector<float>& curvature,
                            const std::vector<int>& indices, const PointFeatureOptions& options);
 
