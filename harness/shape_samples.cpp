@@ -31,7 +31,7 @@ ShapeSamples render_instance(const ShapeInstanceViews& views, int instance_index
   instance.seed = views.seed;
   instance.instance_id = 1;
   instance.class_id = 1;
-  const ModelStage stage(instance, false);
+  const ModelStage stage(instance, options.floor);
   const NoiseModel noise(*NoiseConfig::preset("kinect"));
   recognition::PointFeatureOptions features = options.perception.features;
   features.threads = 1;

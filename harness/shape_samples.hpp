@@ -1,7 +1,8 @@
 #pragma once
 /// Labeled per-point descriptors of the primitive shape classes, read from noisy rendered
 /// views: the training and test data of `kinsim experiment shapes` and the online system's
-/// classifier. Each view renders one instance (no floor) twice, noise-free for the ground
+/// classifier. Each view renders one instance (standing on the floor, as the online system's
+/// shapes do, so the wider neighbourhoods of points near the bottom hold floor) twice, noise-free for the ground
 /// truth (shape_truth.hpp) and with the Kinect noise for the descriptors, whose normals are
 /// computed from the noisy points as the online system computes them.
 
@@ -30,6 +31,7 @@ struct ShapeSampleOptions {
   /// Normals and descriptors exactly as the online pipeline computes them.
   recognition::OnlinePipelineOptions perception;
   int points_per_class = 40;  ///< per view: scored points of each class, evenly spread
+  bool floor = true;          ///< the instance stands on a floor (its points are not scored)
   int threads = 0;            ///< instances in parallel; 0: all cores
 };
 

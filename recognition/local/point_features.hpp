@@ -26,7 +26,7 @@ const char* point_feature_name(PointFeatureKind kind);
 std::size_t point_feature_dims(PointFeatureKind kind);
 
 struct PointFeatureOptions {
-  PointFeatureKind kind = PointFeatureKind::kCombined;
+  PointFeatureKind kind = PointFeatureKind::kPfhShape;
   /// m. 4 cm spans 6-10 QVGA pixels at 1-2 m, enough for a PFH to see the turn of a 3 cm
   /// cylinder or the second face of an edge, small enough that 64 signatures of the moving
   /// region stay within a QVGA frame's time on two cores.
