@@ -21,7 +21,7 @@
 namespace kinsim::recognition {
 
 constexpr std::size_t kShapeValuesPerScale = 8;
-constexpr std::size_t kShapeScales = 4;  ///< r, 2 r, 4 r, 8 r
+constexpr std::size_t kShapeScales = 5;  ///< r, 2 r, 4 r, 8 r, 16 r
 constexpr std::size_t kMultiScaleShapeValues = kShapeValuesPerScale * kShapeScales;
 
 using MultiScaleShape = std::array<float, kMultiScaleShapeValues>;
