@@ -50,10 +50,10 @@ std::vector<ShapeInstanceViews> shape_instances(int per_class, std::uint64_t fir
                                                 const std::vector<double>& distances,
                                                 std::uint64_t noise_seed);
 
-/// The classifier the online system and the demo use: trained on a few instances of every
-/// class (seeds 1..4, three views at 1.2-2.0 m) seen by `sensor` (the features at VGA differ
-/// from QVGA's: more, noisier neighbours), no cross-validation (C = 2^6, gamma = 2^-3, the
-/// values `kinsim experiment shapes` cross-validates to), in a few seconds on two cores.
+/// The classifier the online system and the demo use: the training set of `kinsim experiment
+/// shapes` (seeds 1..10 of every class, azimuths -30/0/30, 1.0-2.0 m, 600 rows per class) seen
+/// by `sensor` (the features at VGA differ from QVGA's: more, noisier neighbours), with the
+/// C = 2^3, gamma = 2^-3 its cross-validation chooses, without repeating the search.
 /// `quick` (the demo): two instances per class, two views each, 150 rows per class.
 recognition::SvmClassifier train_online_classifier(
     const recognition::OnlinePipelineOptions& o, int threads, bool quick = false,
