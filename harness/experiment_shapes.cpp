@@ -118,11 +118,12 @@ ExperimentResult run_shapes_experiment(const ExperimentOptions& o) {
         {"cluster_classes", clusters.cluster_classes()},
         {"confusion", km_m.to_json()}}}};
   char line[256];
-  r.markdown =
-      "Per-point classes on noisy QVGA views of unseen instances (ground truth: "
-      "harness/shape_truth.hpp).\n\n| class | SVM (PFH+FPFH+curvature+multi-scale shape) | k-means "
-      "on PFH |"
-      "\n|---|---|---|\n";
+  r.markdown = std::string(
+                   "Per-point classes on noisy QVGA views of unseen instances (ground "
+                   "truth: harness/shape_truth.hpp).\n\n| class | SVM (") +
+               recognition::point_feature_name(sample_options.perception.features.kind) +
+               ") | k-means on PFH (k = " + std::to_string(clusters.kmeans().k()) +
+               ") |\n|---|---|---|\n";
   for (int c = 0; c < classes; ++c) {
     std::snprintf(line, sizeof line, "| %s | %.1f%% | %.1f%% |\n",
                   shape_class_names()[std::size_t(c)].c_str(), 100 * svm_m.class_accuracy(c),

@@ -22,7 +22,7 @@ struct ShapeTrainingOptions {
   std::vector<double> log2_gamma{-7, -5, -3, -1};
   int folds = 3;
   /// k of the k-means: chosen from these by cross-validation over the training instances.
-  std::vector<int> cluster_counts{14, 28, 56};
+  std::vector<int> cluster_counts{14, 28, 56, 112};
   std::uint64_t seed = 1;
   int threads = 0;
 };
