@@ -16,8 +16,8 @@ struct ShapeTrainingOptions {
   /// Training rows kept per class (evenly spread): planes are plentiful (every plate and cap
   /// shows them), and libsvm's training time grows with the square of the rows.
   int rows_per_class = 400;
-  /// Cross-validated grid of the SVM (features scaled to [0, 1]; 164 dimensions put the
-  /// usual 1 / dims gamma at 2^-7).
+  /// Cross-validated grid of the SVM (features scaled to [0, 1]; 166 dimensions put the
+  /// usual 1 / dims gamma at 2^-7; the grid reaches 2^-1 for the multi-scale values).
   std::vector<double> log2_c{3, 6, 9};
   std::vector<double> log2_gamma{-7, -5, -3, -1};
   int folds = 3;

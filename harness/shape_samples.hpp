@@ -2,9 +2,9 @@
 /// Labeled per-point descriptors of the primitive shape classes, read from noisy rendered
 /// views: the training and test data of `kinsim experiment shapes` and the online system's
 /// classifier. Each view renders one instance (standing on the floor, as the online system's
-/// shapes do, so the wider neighbourhoods of points near the bottom hold floor) twice, noise-free for the ground
-/// truth (shape_truth.hpp) and with the Kinect noise for the descriptors, whose normals are
-/// computed from the noisy points as the online system computes them.
+/// shapes do, so the wider neighbourhoods of points near the bottom hold floor) twice, noise-free
+/// for the ground truth (shape_truth.hpp) and with the Kinect noise for the descriptors, whose
+/// normals are computed from the noisy points as the online system computes them.
 
 #include <cstdint>
 #include <vector>
