@@ -1,9 +1,12 @@
 #include "harness/dataset_views.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <mutex>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 #include "common/parallel.hpp"
 #include "core/io/pcd_cloud.hpp"
@@ -41,9 +44,26 @@ fs::path object_cloud(const fs::path& dir, const json& m) {
   throw std::runtime_error("sample " + m.at("key").get<std::string>() + " lists no object cloud");
 }
 
+/// The manifest's "camera_pose" (position, orientation_wxyz) as an isometry.
+Eigen::Isometry3d camera_pose(const json& m) {
+  const json& pose = m.at("camera_pose");
+  const auto p = pose.at("position").get<std::array<double, 3>>();
+  const auto q = pose.at("orientation_wxyz").get<std::array<double, 4>>();
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  return t;
+}
+
 void describe(const fs::path& dir, const recognition::ObjectVfhOptions& options, DatasetView& v) {
   const core::PcdCloud cloud = core::read_pcd(object_cloud(dir, v.manifest).string());
   v.record.points = cloud.points.size();
+  try {
+    if (v.manifest.contains("camera_pose"))
+      v.extent = recognition::view_extent(cloud.points, camera_pose(v.manifest));
+  } catch (const std::invalid_argument&) {
+    // no finite point: the VFH below says why the view is skipped
+  }
   try {
     v.signature = recognition::object_vfh(cloud.points, options);
   } catch (const std::invalid_argument& e) {

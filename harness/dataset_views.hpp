@@ -15,6 +15,7 @@
 
 #include "recognition/global/object_vfh.hpp"
 #include "recognition/global/vfh_view_database.hpp"
+#include "recognition/global/view_extent.hpp"
 
 namespace kinsim::cli {
 
@@ -23,7 +24,10 @@ struct DatasetView {
   std::string split, noise;
   nlohmann::json manifest;                      ///< the sample's manifest record as written
   std::optional<core::VfhSignature> signature;  ///< none when the view is too small
-  std::string skipped;                          ///< why there is no signature
+  /// The view's metric size in the world's gravity frame, from the manifest's camera_pose;
+  /// none when the record has no camera pose or the cloud no point.
+  std::optional<recognition::ViewExtent> extent;
+  std::string skipped;  ///< why there is no signature
 };
 
 /// Every record of DIR/manifest.jsonl whose split is in `splits` (empty: all), in manifest

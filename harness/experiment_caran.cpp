@@ -1,19 +1,25 @@
 /// `kinsim experiment caran` (Caran et al., Table 1): VFH + RBF SVM trained on noise-free views
 /// of training instances standing alone, tested on noisy views of unseen instances standing in
 /// a furnished room (walls, floor, other furniture partly hiding them). The test object's cloud
-/// is cut out by the label image, as the dataset stores it.
+/// is cut out by the label image, as the dataset stores it. The descriptor (a fixed or a
+/// distance-scaled normal radius) and the row (VFH alone or VFH with the view's metric extent)
+/// are chosen on validation views: noisy room views of further training-side instances, never
+/// the test instances.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "harness/experiment.hpp"
 #include "harness/rendered_views.hpp"
 #include "harness/svg_plot.hpp"
 #include "recognition/evaluation/confusion_matrix.hpp"
 #include "recognition/global/vfh_recognizer.hpp"
+#include "recognition/global/view_extent.hpp"
 #include "render/dataset/dataset_spec.hpp"
 
 namespace kinsim::cli {
@@ -35,12 +41,22 @@ std::string numbers(const std::vector<double>& v) {
   return "[" + s.str() + "]";
 }
 
-std::string spec_yaml(const CaranProtocol& p, std::uint64_t seed, bool test) {
+/// Where the validation instances' seeds start: past every training seed, below the test's.
+constexpr int kValidationFirstSeed = 50000;
+
+enum class Split { kTrain, kValidation, kTest };
+
+std::string spec_yaml(const CaranProtocol& p, std::uint64_t seed, Split split) {
+  const bool test = split != Split::kTrain;
+  const char* name = split == Split::kTrain  ? "training"
+                     : split == Split::kTest ? "test"
+                                             : "validation";
   std::ostringstream s;
-  s << "# kinsim experiment caran: " << (test ? "test" : "training") << " views\n"
+  s << "# kinsim experiment caran: " << name << " views\n"
     << "description: \"caran "
-    << (test ? "test, unseen instances, Kinect noise, in a furnished room"
-             : "training, noise-free views of training instances")
+    << (split == Split::kTest ? "test, unseen instances, Kinect noise, in a furnished room"
+        : test                ? "validation, held-out instances, Kinect noise, in a furnished room"
+                              : "training, noise-free views of training instances")
     << "\""
     << "\nseed: " << seed << "\nsensors: [kinect-qvga]\n"
     << "views: {azimuths_deg: " << numbers(p.azimuths)
@@ -50,7 +66,9 @@ std::string spec_yaml(const CaranProtocol& p, std::uint64_t seed, bool test) {
   for (const std::string& c : kClasses) {
     if (test)
       s << "  - {generator: " << c << ", count: " << p.test_per_class
-        << ", first_seed: 100000, split: test, noise: kinect, room: true}\n";
+        << ", first_seed: " << (split == Split::kTest ? 100000 : kValidationFirstSeed)
+        << ", split: " << (split == Split::kTest ? "test" : "validation")
+        << ", noise: kinect, room: true}\n";
     else
       s << "  - {generator: " << c << ", count: " << p.train_per_class
         << ", first_seed: 0, split: train, noise: none}\n";
@@ -58,8 +76,64 @@ std::string spec_yaml(const CaranProtocol& p, std::uint64_t seed, bool test) {
   return s.str();
 }
 
-core::VfhSignature signature_of(const DatasetView& v) {
-  return *v.signature;
+int class_of(const DatasetView& v) {
+  return static_cast<int>(std::find(kClasses.begin(), kClasses.end(), v.record.class_name) -
+                          kClasses.begin());
+}
+
+/// One way of describing a view: the object VFH's settings and whether the metric extent
+/// (recognition/global/view_extent.hpp) follows the VFH in the SVM's row.
+struct Candidate {
+  std::string name;
+  recognition::ObjectVfhOptions descriptor;
+  bool extent = false;
+};
+
+/// The view's SVM row, or none when the view has no VFH (or no extent where one is wanted).
+std::optional<std::vector<float>> row_of(const DatasetView& v, bool extent) {
+  if (!v.signature || (extent && !v.extent)) return std::nullopt;
+  std::vector<float> row(v.signature->begin(), v.signature->end());
+  if (extent)
+    for (float f : v.extent->figures()) row.push_back(f);
+  return row;
+}
+
+recognition::SvmClassifier train_svm(const std::vector<DatasetView>& train, bool extent,
+                                     const recognition::SvmTrainingOptions& options) {
+  recognition::FeatureRows rows(std::tuple_size_v<core::VfhSignature> +
+                                (extent ? recognition::kViewExtentFigures : 0));
+  std::vector<int> labels;
+  for (const DatasetView& v : train)
+    if (const auto row = row_of(v, extent)) {
+      rows.push_back(row->begin(), row->end());
+      labels.push_back(class_of(v));
+    }
+  return recognition::SvmClassifier::train(rows, labels, options);
+}
+
+/// Each view's predicted class (-1: no row, counted as rejected).
+std::vector<int> predict(const recognition::SvmClassifier& svm,
+                         const std::vector<DatasetView>& views, bool extent) {
+  std::vector<int> out;
+  for (const DatasetView& v : views) {
+    const auto row = row_of(v, extent);
+    out.push_back(row ? svm.predict(row->data()).label : -1);
+  }
+  return out;
+}
+
+recognition::ConfusionMatrix confusion(const std::vector<DatasetView>& views,
+                                       const std::vector<int>& predicted) {
+  recognition::ConfusionMatrix m(kClasses);
+  for (std::size_t i = 0; i < views.size(); ++i) m.add(class_of(views[i]), predicted[i]);
+  return m;
+}
+
+double worst_class(const recognition::ConfusionMatrix& m) {
+  double worst = 1;
+  for (std::size_t c = 0; c < kClasses.size(); ++c)
+    worst = std::min(worst, m.class_accuracy(static_cast<int>(c)));
+  return worst;
 }
 
 }  // namespace
@@ -71,66 +145,119 @@ ExperimentResult run_caran_experiment(const ExperimentOptions& options) {
   } else {
     p = {8, 4, {0, 45, 90, 135, 180, 225, 270, 315}};
   }
-  const std::vector<DatasetView> train =
-      rendered_views(options, "train", spec_yaml(p, options.seed, false));
-  const std::vector<DatasetView> test =
-      rendered_views(options, "test", spec_yaml(p, options.seed + 1, true));
+  recognition::ObjectVfhOptions fixed, scaled;
+  scaled.normal_radius_per_metre = 0.03f;  // 5 cm to 1.7 m, then 3 cm per m: 10.5 cm at 3.5 m
+  const std::vector<std::pair<std::string, recognition::ObjectVfhOptions>> descriptors = {
+      {"normals r = 5 cm", fixed}, {"normals r = max(5 cm, 3 cm/m)", scaled}};
 
   recognition::SvmTrainingOptions svm;
   svm.threads = options.threads;
   svm.seed = options.seed;
-  if (options.full) {  // 28,800 views: a coarser grid keeps the search to hours, not days
-    svm.log2_c = {1, 5, 9};
-    svm.log2_gamma = {-7, -5, -3};
-    svm.folds = 3;
-  }
-  const recognition::VfhRecognizer model =
-      recognition::VfhRecognizer::train(view_database(train), {}, svm);
+  // Four candidates are cross-validated: a coarse grid (log2 steps of 3) keeps the default run
+  // to minutes.
+  svm.log2_c = {1, 4, 7, 10};
+  svm.log2_gamma = {-9, -6, -3, 0};
+  svm.folds = 3;
 
-  recognition::ConfusionMatrix svm_matrix(kClasses), nn_matrix(kClasses);
-  // Accuracy against the share of the object the room leaves in view.
+  // Render once; describe once per descriptor (the dataset's samples are kept and reused).
+  std::vector<std::vector<DatasetView>> train, validation, test;
+  for (const auto& [name, d] : descriptors) {
+    train.push_back(rendered_views(options, "train", spec_yaml(p, options.seed, Split::kTrain), d));
+    validation.push_back(rendered_views(options, "validation",
+                                        spec_yaml(p, options.seed + 2, Split::kValidation), d));
+    test.push_back(
+        rendered_views(options, "test", spec_yaml(p, options.seed + 1, Split::kTest), d));
+  }
+  // The candidate with the best worst-class accuracy on the validation views (first on ties).
+  nlohmann::json candidates = nlohmann::json::array();
+  std::size_t best_d = 0;
+  bool best_extent = false;
+  double best_score = -1;
+  for (std::size_t d = 0; d < descriptors.size(); ++d)
+    for (bool extent : {false, true}) {
+      const recognition::SvmClassifier model = train_svm(train[d], extent, svm);
+      const recognition::ConfusionMatrix m =
+          confusion(validation[d], predict(model, validation[d], extent));
+      const double score = worst_class(m);
+      candidates.push_back({{"descriptor", descriptors[d].first},
+                            {"row", extent ? "VFH + extent" : "VFH"},
+                            {"validation_per_class_accuracy", m.per_class_accuracy_json()},
+                            {"svm_cv_accuracy", model.cross_validation().best_accuracy}});
+      if (score > best_score) {
+        best_score = score;
+        best_d = d;
+        best_extent = extent;
+      }
+    }
+  const std::vector<DatasetView>& train_views = train[best_d];
+  const std::vector<DatasetView>& test_views = test[best_d];
+  const recognition::SvmClassifier chosen = train_svm(train_views, best_extent, svm);
+  const std::vector<int> chosen_labels = predict(chosen, test_views, best_extent);
+  // Pure VFH beside it (the same descriptor), so the comparison with Caran stays visible.
+  const recognition::SvmClassifier vfh_only =
+      best_extent ? train_svm(train_views, false, svm) : chosen.deserialize(chosen.serialize());
+  const std::vector<int> vfh_labels = predict(vfh_only, test_views, false);
+  const recognition::VfhRecognizer nn = [&] {
+    recognition::SvmTrainingOptions one_point = svm;  // the SVM is not used: a one-point grid
+    one_point.log2_c = {1};
+    one_point.log2_gamma = {-5};
+    return recognition::VfhRecognizer::train(view_database(train_views), descriptors[best_d].second,
+                                             one_point);
+  }();
+
+  recognition::ConfusionMatrix svm_matrix = confusion(test_views, chosen_labels);
+  recognition::ConfusionMatrix vfh_matrix = confusion(test_views, vfh_labels);
+  recognition::ConfusionMatrix nn_matrix(kClasses);
+  // Accuracy against the share of the object the room leaves in view, and by distance.
   const std::vector<double> bands = {0.0, 0.5, 0.75, 0.9, 1.0001};
   std::vector<std::size_t> band_total(bands.size() - 1), band_hits(bands.size() - 1);
+  std::map<double, std::pair<std::size_t, std::size_t>> by_distance;  // hits, views
   std::size_t occluded = 0, skipped = 0;
   double visible_sum = 0;
-  for (const DatasetView& v : test) {
-    const int truth = static_cast<int>(
-        std::find(kClasses.begin(), kClasses.end(), v.record.class_name) - kClasses.begin());
+  for (std::size_t i = 0; i < test_views.size(); ++i) {
+    const DatasetView& v = test_views[i];
+    const int truth = class_of(v);
     const double visible = v.manifest.at("room").at("visible_fraction").get<double>();
     visible_sum += visible;
     occluded += visible < 1.0;
-    int svm_label = -1, nn_label = -1;
+    int nn_label = -1;
     if (v.signature) {
-      const core::VfhSignature s = signature_of(v);
-      const std::string c = model.classify(s).class_name;
-      svm_label =
-          static_cast<int>(std::find(kClasses.begin(), kClasses.end(), c) - kClasses.begin());
-      const std::string n = model.nearest(s, 1).at(0).view->class_name;
+      const std::string n = nn.nearest(*v.signature, 1).at(0).view->class_name;
       nn_label =
           static_cast<int>(std::find(kClasses.begin(), kClasses.end(), n) - kClasses.begin());
     } else {
       ++skipped;  // too few points left to describe: counted as a miss (rejected)
     }
-    svm_matrix.add(truth, svm_label);
     nn_matrix.add(truth, nn_label);
+    const bool hit = chosen_labels[i] == truth;
+    by_distance[v.record.distance].first += hit;
+    ++by_distance[v.record.distance].second;
     for (std::size_t b = 0; b + 1 < bands.size(); ++b)
       if (visible >= bands[b] && visible < bands[b + 1]) {
         ++band_total[b];
-        band_hits[b] += svm_label == truth;
+        band_hits[b] += hit;
       }
   }
 
   ExperimentResult r;
   r.metrics["per_class_accuracy"] = svm_matrix.per_class_accuracy_json();
   r.metrics["accuracy"] = svm_matrix.accuracy();
+  r.metrics["vfh_only_per_class_accuracy"] = vfh_matrix.per_class_accuracy_json();
+  r.metrics["vfh_only_accuracy"] = vfh_matrix.accuracy();
   r.metrics["nearest_view_per_class_accuracy"] = nn_matrix.per_class_accuracy_json();
   r.metrics["nearest_view_accuracy"] = nn_matrix.accuracy();
-  r.metrics["test_views"] = test.size();
+  for (const auto& [d, hv] : by_distance) {
+    char key[32];
+    std::snprintf(key, sizeof key, "%.1f", d);
+    r.metrics["accuracy_by_distance"][key] = hv.second ? double(hv.first) / double(hv.second) : 0.0;
+  }
+  r.metrics["test_views"] = test_views.size();
   r.metrics["test_views_occluded"] = occluded;
   r.metrics["test_views_undescribed"] = skipped;
-  r.metrics["mean_visible_fraction"] = test.empty() ? 0.0 : visible_sum / test.size();
-  r.metrics["train_views"] = model.database().size();
-  r.metrics["svm_cv_accuracy"] = model.svm().cross_validation().best_accuracy;
+  r.metrics["mean_visible_fraction"] = test_views.empty() ? 0.0 : visible_sum / test_views.size();
+  r.metrics["train_views"] = nn.database().size();
+  r.metrics["validation_views"] = validation[best_d].size();
+  r.metrics["svm_cv_accuracy"] = chosen.cross_validation().best_accuracy;
   r.met = true;
   for (std::size_t c = 0; c < kClasses.size(); ++c) {
     r.targets["per_class_accuracy"][kClasses[c]] = 0.95;
@@ -149,43 +276,59 @@ ExperimentResult run_caran_experiment(const ExperimentOptions& options) {
       series.y.push_back(acc);
     }
   }
-  r.details = {{"svm_confusion", svm_matrix.to_json()},
-               {"nearest_view_confusion", nn_matrix.to_json()},
-               {"accuracy_by_visible_fraction", band_json},
-               {"svm",
-                {{"c", model.svm().parameters().c},
-                 {"gamma", model.svm().parameters().gamma},
-                 {"folds", svm.folds}}},
-               {"protocol",
-                {{"train", "noise-free views, chair/bookshelf/table seeds 0.." +
-                               std::to_string(p.train_per_class - 1) + " per class, no room"},
-                 {"test", "Kinect noise, unseen seeds 100000.." +
-                              std::to_string(100000 + p.test_per_class - 1) +
-                              " per class, in a room (walls at 4 m, 4 other furniture pieces)"},
-                 {"azimuths_deg", p.azimuths},
-                 {"distances", {1.0, 2.0, 3.5}},
-                 {"sensor", "kinect-qvga"},
-                 {"specs", {"train.yaml", "test.yaml"}}}}};
+  const std::string chosen_name =
+      descriptors[best_d].first + (best_extent ? ", VFH + extent" : ", VFH");
+  r.details = {
+      {"svm_confusion", svm_matrix.to_json()},
+      {"vfh_only_confusion", vfh_matrix.to_json()},
+      {"nearest_view_confusion", nn_matrix.to_json()},
+      {"accuracy_by_visible_fraction", band_json},
+      {"candidates", candidates},
+      {"chosen", chosen_name},
+      {"svm",
+       {{"c", chosen.parameters().c}, {"gamma", chosen.parameters().gamma}, {"folds", svm.folds}}},
+      {"protocol",
+       {{"train", "noise-free views, chair/bookshelf/table seeds 0.." +
+                      std::to_string(p.train_per_class - 1) + " per class, no room"},
+        {"validation", "Kinect noise, held-out seeds " + std::to_string(kValidationFirstSeed) +
+                           ".." + std::to_string(kValidationFirstSeed + p.test_per_class - 1) +
+                           " per class, in the room: chooses the candidate"},
+        {"test", "Kinect noise, unseen seeds 100000.." +
+                     std::to_string(100000 + p.test_per_class - 1) +
+                     " per class, in a room (walls at 4 m, 4 other furniture pieces)"},
+        {"azimuths_deg", p.azimuths},
+        {"distances", {1.0, 2.0, 3.5}},
+        {"sensor", "kinect-qvga"},
+        {"specs", {"train.yaml", "validation.yaml", "test.yaml"}}}}};
 
   std::ostringstream md;
-  md << "VFH + RBF SVM (C, gamma by " << svm.folds << "-fold cross-validation on the training "
-     << "views), trained on " << model.database().size() << " noise-free views of "
-     << p.train_per_class << " instances per class; tested on " << test.size()
+  md << "RBF SVM (C, gamma by " << svm.folds << "-fold cross-validation on the training "
+     << "views), trained on " << nn.database().size() << " noise-free views of "
+     << p.train_per_class << " instances per class; tested on " << test_views.size()
      << " Kinect-noise views of " << p.test_per_class
      << " unseen instances per class in a furnished room (" << occluded
      << " views partly hidden; mean visible share "
-     << r.metrics["mean_visible_fraction"].get<double>()
-     << ").\n\n| class | Caran Table 1 | kinsim VFH + SVM | kinsim VFH + chi-square 1-NN |\n"
-     << "|---|---|---|---|\n";
-  char line[160];
+     << r.metrics["mean_visible_fraction"].get<double>() << "). Chosen on "
+     << validation[best_d].size()
+     << " validation views (held-out instances, same room): " << chosen_name
+     << ".\n\n| class | Caran Table 1 | kinsim chosen SVM | kinsim VFH + SVM | "
+     << "kinsim VFH + chi-square 1-NN |\n|---|---|---|---|---|\n";
+  char line[200];
   for (std::size_t c = 0; c < kClasses.size(); ++c) {
-    std::snprintf(line, sizeof line, "| %s | %.0f%% | %.1f%% | %.1f%% |\n", kClasses[c].c_str(),
-                  100 * kCaranTable1[c], 100 * svm_matrix.class_accuracy(static_cast<int>(c)),
-                  100 * nn_matrix.class_accuracy(static_cast<int>(c)));
+    const int k = static_cast<int>(c);
+    std::snprintf(line, sizeof line, "| %s | %.0f%% | %.1f%% | %.1f%% | %.1f%% |\n",
+                  kClasses[c].c_str(), 100 * kCaranTable1[c], 100 * svm_matrix.class_accuracy(k),
+                  100 * vfh_matrix.class_accuracy(k), 100 * nn_matrix.class_accuracy(k));
     md << line;
   }
-  md << "\nTarget: at least 95% per class (VFH + SVM).\n\n### Confusion matrix (VFH + SVM)\n\n"
-     << svm_matrix.to_markdown();
+  md << "\nTarget: at least 95% per class (the chosen SVM).\n\n### Accuracy by distance\n\n"
+     << "| distance (m) | accuracy |\n|---|---|\n";
+  for (const auto& [d, hv] : by_distance) {
+    std::snprintf(line, sizeof line, "| %.1f | %.1f%% |\n", d,
+                  hv.second ? 100.0 * double(hv.first) / double(hv.second) : 0.0);
+    md << line;
+  }
+  md << "\n### Confusion matrix (chosen SVM)\n\n" << svm_matrix.to_markdown();
   r.markdown = md.str();
   Plot plot;
   plot.title = "caran: accuracy against the visible share of the object";

@@ -11,6 +11,7 @@
 #include "harness/rendered_views.hpp"
 #include "harness/svg_plot.hpp"
 #include "recognition/global/vfh_recognizer.hpp"
+#include "render/dataset/dataset_spec.hpp"
 
 namespace kinsim::cli {
 
@@ -46,11 +47,14 @@ std::string spec_yaml(int per_class, const std::vector<double>& azimuths, bool n
 
 ExperimentResult run_retrieval_experiment(const ExperimentOptions& options) {
   const int per_class = options.full ? 20 : 4;
-  std::vector<double> train_az, query_az;
-  const int step = options.full ? 30 : 45;
-  for (int a = 0; a < 360; a += step) {
-    train_az.push_back(a);
-    query_az.push_back(a + step / 2.0);  // half-way between two database views
+  // The database: the full protocol's 16 azimuths (Caran's; 15 or 30 degrees apart). The
+  // queries: the azimuths exactly half-way between two neighbouring database azimuths (7.5 or
+  // 15 degrees from the nearest database view), with Kinect noise.
+  const std::vector<double> train_az = caran_azimuths_deg();
+  std::vector<double> query_az;
+  for (std::size_t i = 0; i < train_az.size(); ++i) {
+    const double next = i + 1 < train_az.size() ? train_az[i + 1] : train_az[0] + 360.0;
+    query_az.push_back(0.5 * (train_az[i] + next));
   }
   const std::vector<DatasetView> database_views =
       rendered_views(options, "database", spec_yaml(per_class, train_az, false, options.seed));

@@ -9,7 +9,8 @@
 namespace kinsim::cli {
 
 std::vector<DatasetView> rendered_views(const ExperimentOptions& options, const std::string& name,
-                                        const std::string& spec_yaml) {
+                                        const std::string& spec_yaml,
+                                        const recognition::ObjectVfhOptions& descriptor) {
   namespace fs = std::filesystem;
   fs::create_directories(options.out);
   const fs::path spec_file = options.out / (name + ".yaml");
@@ -27,9 +28,10 @@ std::vector<DatasetView> rendered_views(const ExperimentOptions& options, const 
     });
   }
   Progress progress(name + ": describe", options.progress ? total : 0, "views");
-  return read_dataset_views(run.out, {}, {}, options.threads, [&](std::size_t d, std::size_t) {
-    if (options.progress) progress.step(static_cast<long>(d));
-  });
+  return read_dataset_views(run.out, {}, descriptor, options.threads,
+                            [&](std::size_t d, std::size_t) {
+                              if (options.progress) progress.step(static_cast<long>(d));
+                            });
 }
 
 }  // namespace kinsim::cli

@@ -12,8 +12,9 @@
 namespace kinsim::cli {
 
 /// Writes options.out/NAME.yaml, renders it into options.out/NAME (kept samples are reused),
-/// and describes every sample with the default object VFH.
+/// and describes every sample with `descriptor`.
 std::vector<DatasetView> rendered_views(const ExperimentOptions& options, const std::string& name,
-                                        const std::string& spec_yaml);
+                                        const std::string& spec_yaml,
+                                        const recognition::ObjectVfhOptions& descriptor = {});
 
 }  // namespace kinsim::cli

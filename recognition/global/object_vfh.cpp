@@ -80,16 +80,33 @@ std::vector<Eigen::Vector3f> voxel_thin(const std::vector<Eigen::Vector3f>& poin
   return out;
 }
 
+float median_range(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& viewpoint) {
+  std::vector<float> range;
+  range.reserve(points.size());
+  for (const Eigen::Vector3f& p : points)
+    if (p.allFinite()) range.push_back((p - viewpoint).norm());
+  if (range.empty()) return 0.0f;
+  const auto mid = range.begin() + static_cast<std::ptrdiff_t>(range.size() / 2);
+  std::nth_element(range.begin(), mid, range.end());
+  return *mid;
+}
+
 core::VfhSignature object_vfh(const std::vector<Eigen::Vector3f>& points,
                               const ObjectVfhOptions& options) {
-  const std::vector<Eigen::Vector3f> thin = voxel_thin(points, options.voxel);
+  float voxel = options.voxel, radius = options.normal_radius;
+  if (options.voxel_per_metre > 0 || options.normal_radius_per_metre > 0) {
+    const float distance = median_range(points, options.viewpoint);
+    voxel = std::max(voxel, options.voxel_per_metre * distance);
+    radius = std::max(radius, options.normal_radius_per_metre * distance);
+  }
+  const std::vector<Eigen::Vector3f> thin = voxel_thin(points, voxel);
   if (thin.size() < kMinObjectPoints)
     throw std::invalid_argument("the object has " + std::to_string(thin.size()) +
                                 " points after thinning; the VFH needs at least " +
                                 std::to_string(kMinObjectPoints));
   const SortedKdSearch search(thin);
-  const core::NormalCloud normals = core::estimate_normals(thin, search, options.normal_radius,
-                                                           options.viewpoint, options.threads);
+  const core::NormalCloud normals =
+      core::estimate_normals(thin, search, radius, options.viewpoint, options.threads);
   std::vector<int> with_normal;
   for (std::size_t i = 0; i < thin.size(); ++i)
     if (normals.normals[i].allFinite()) with_normal.push_back(static_cast<int>(i));

@@ -19,6 +19,14 @@ struct ObjectVfhOptions {
   float voxel = 0.01f;
   /// m, normal radius: five voxels, enough neighbours for a plane fit through Kinect noise.
   float normal_radius = 0.05f;
+  /// m of radius per m of the object's distance (the median range of its points from the
+  /// viewpoint): the radius used is max(normal_radius, normal_radius_per_metre * distance). The
+  /// Kinect's depth noise grows with distance, so a fixed radius gives far views noise-dominated
+  /// normals; 0 keeps the radius fixed. A function of the view alone: training and test views
+  /// at one distance get the same radius.
+  float normal_radius_per_metre = 0.0f;
+  /// m of voxel edge per m of distance, the same way: max(voxel, voxel_per_metre * distance).
+  float voxel_per_metre = 0.0f;
   /// The corrected VFH spreads f2 and f3 over all their 45 bins (docs/descriptors.md); PCL's
   /// binning uses a third of them.
   core::VfhMode mode = core::VfhMode::kCorrected;
@@ -32,6 +40,9 @@ inline constexpr std::size_t kMinObjectPoints = 10;
 /// Thinned points: one per occupied voxel (the mean of its points), in ascending voxel order,
 /// so the result does not depend on the input order. Non-finite points are dropped.
 std::vector<Eigen::Vector3f> voxel_thin(const std::vector<Eigen::Vector3f>& points, float voxel);
+
+/// The median distance of the finite points from `viewpoint` (0 when there is none).
+float median_range(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& viewpoint);
 
 /// The object's VFH. Throws std::invalid_argument when fewer than kMinObjectPoints points (or
 /// fewer with a normal) remain.

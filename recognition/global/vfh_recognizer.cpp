@@ -66,6 +66,8 @@ std::string VfhRecognizer::serialize() const {
         {"mode", mode_name(descriptor_.mode)},
         {"voxel", descriptor_.voxel},
         {"normal_radius", descriptor_.normal_radius},
+        {"voxel_per_metre", descriptor_.voxel_per_metre},
+        {"normal_radius_per_metre", descriptor_.normal_radius_per_metre},
         {"viewpoint",
          {descriptor_.viewpoint.x(), descriptor_.viewpoint.y(), descriptor_.viewpoint.z()}}}},
       {"classes", database_.classes()},
@@ -100,6 +102,8 @@ VfhRecognizer VfhRecognizer::deserialize(const std::string& bytes) {
     descriptor.mode = *mode;
     descriptor.voxel = d.at("voxel").get<float>();
     descriptor.normal_radius = d.at("normal_radius").get<float>();
+    descriptor.voxel_per_metre = d.value("voxel_per_metre", 0.0f);
+    descriptor.normal_radius_per_metre = d.value("normal_radius_per_metre", 0.0f);
     const auto vp = d.at("viewpoint").get<std::array<float, 3>>();
     descriptor.viewpoint = Eigen::Vector3f(vp[0], vp[1], vp[2]);
     checksum = header.at("fnv1a").get<std::string>();

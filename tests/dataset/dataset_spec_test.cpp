@@ -85,6 +85,64 @@ TEST(DatasetSpec, BadSpecsNameFileLineAndCause) {
       std::string::npos);
 }
 
+TEST(DatasetSpec, RoomKeys) {
+  const DatasetSpec none = parse("models: [{generator: chair}]\n");
+  EXPECT_FALSE(none.room);
+  EXPECT_FALSE(none.models[0].room);
+  const DatasetSpec defaults = parse("room: {}\nmodels: [{generator: chair, room: true}]\n");
+  ASSERT_TRUE(defaults.room);
+  EXPECT_EQ(defaults.room->half_extent, 4.0);
+  EXPECT_EQ(defaults.room->wall_height, 2.6);
+  EXPECT_EQ(defaults.room->furniture, 4);
+  EXPECT_EQ(defaults.room->generators, (std::vector<std::string>{"chair", "table", "bookshelf"}));
+  EXPECT_EQ(defaults.room->first_seed, 1'000'000u);
+  EXPECT_TRUE(defaults.models[0].room);
+  const DatasetSpec s = parse(
+      "views: {distances: [1.0, 2.0]}\n"
+      "room: {half_extent: 3.0, wall_height: 2.4, furniture: 2, generators: [table], "
+      "first_seed: 7}\n"
+      "models:\n"
+      "  - {generator: chair, room: true}\n"
+      "  - {generator: table, first_seed: 5, room: false}\n");
+  ASSERT_TRUE(s.room);
+  EXPECT_EQ(s.room->half_extent, 3.0);
+  EXPECT_EQ(s.room->wall_height, 2.4);
+  EXPECT_EQ(s.room->furniture, 2);
+  EXPECT_EQ(s.room->generators, (std::vector<std::string>{"table"}));
+  EXPECT_EQ(s.room->first_seed, 7u);
+  EXPECT_EQ(s.room->line, 2);
+  EXPECT_TRUE(s.models[0].room);
+  EXPECT_FALSE(s.models[1].room);
+  const DatasetSpec shipped =
+      load_dataset_spec(KINSIM_SOURCE_DIR "/scenes/dataset-caran-room.yaml");
+  ASSERT_TRUE(shipped.room);
+  EXPECT_EQ(shipped.room->furniture, 4);
+  EXPECT_EQ(plan_dataset(shipped).samples.size(), 132u * 48u);
+}
+
+TEST(DatasetSpec, BadRoomKeysNameFileLineAndCause) {
+  const std::string m = "models: [{generator: chair, room: true}]\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"room: {doors: 2}\n" + m, "spec.yaml:1: unknown key 'doors'"},
+      {"room: {half_extent: -1}\n" + m, "room.half_extent"},
+      {"room: {half_extent: 25}\n" + m, "room.half_extent must be <= 20 m"},
+      {"room: {half_extent: 3.6}\n" + m, "room.half_extent: the view distance 3.5"},
+      {"room: {wall_height: 0}\n" + m, "room.wall_height"},
+      {"room: {furniture: 40}\n" + m, "room.furniture must be in 0..32"},
+      {"room: {furniture: -1}\n" + m, "room.furniture must be in 0..32"},
+      {"room: {generators: []}\n" + m, "room.generators must be a non-empty list"},
+      {"room: {generators: [sofa]}\n" + m, "room.generators: unknown class 'sofa'"},
+      {"room: {first_seed: -3}\n" + m, "room.first_seed must be >= 0"},
+      {m, "spec.yaml:1: models[0].room: the spec has no room: section"},
+      {"room: {}\nmodels: [{generator: chair, room: maybe}]\n", "models[0].room"},
+  };
+  for (const auto& [yaml, want] : cases) {
+    const std::string e = error_of(yaml);
+    EXPECT_NE(e.find(want), std::string::npos) << yaml << "\n-> " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
 TEST(DatasetPlan, OrderKeysAndIds) {
   const DatasetSpec s = parse(
       "sensors: [kinect-qvga, kinect-vga]\n"
