@@ -56,16 +56,20 @@ ExperimentResult run_retrieval_experiment(const ExperimentOptions& options) {
     const double next = i + 1 < train_az.size() ? train_az[i + 1] : train_az[0] + 360.0;
     query_az.push_back(0.5 * (train_az[i] + next));
   }
-  const std::vector<DatasetView> database_views =
-      rendered_views(options, "database", spec_yaml(per_class, train_az, false, options.seed));
-  const std::vector<DatasetView> queries =
-      rendered_views(options, "queries", spec_yaml(per_class, query_az, true, options.seed + 1));
+  // The descriptor `kinsim experiment caran` chooses on its validation views (noisy room views
+  // of instances seen nowhere here): the normal radius grows with the distance.
+  recognition::ObjectVfhOptions descriptor;
+  descriptor.normal_radius_per_metre = 0.03f;
+  const std::vector<DatasetView> database_views = rendered_views(
+      options, "database", spec_yaml(per_class, train_az, false, options.seed), descriptor);
+  const std::vector<DatasetView> queries = rendered_views(
+      options, "queries", spec_yaml(per_class, query_az, true, options.seed + 1), descriptor);
   recognition::SvmTrainingOptions svm;  // the SVM is not used here: a one-point grid
   svm.log2_c = {1};
   svm.log2_gamma = {-5};
   svm.threads = options.threads;
   const recognition::VfhRecognizer model =
-      recognition::VfhRecognizer::train(view_database(database_views), {}, svm);
+      recognition::VfhRecognizer::train(view_database(database_views), descriptor, svm);
   const recognition::VfhViewDatabase& db = model.database();
 
   // Self-retrieval: each stored view, described again from its file, is its own nearest view.
@@ -90,9 +94,12 @@ ExperimentResult run_retrieval_experiment(const ExperimentOptions& options) {
   std::size_t described = 0;
   nlohmann::json class_top3_json = nlohmann::json::object();
   std::map<std::string, std::pair<std::size_t, std::size_t>> class_top3;
+  std::map<double, std::pair<std::size_t, std::size_t>> distance_top3;  // hits, queries
   for (const DatasetView& q : queries) {
     auto& [hits, total] = class_top3[q.record.class_name];
     ++total;
+    auto& [d_hits, d_total] = distance_top3[q.record.distance];
+    ++d_total;
     if (!q.signature) continue;
     ++described;
     const std::vector<recognition::ViewMatch> m = model.nearest(*q.signature, kMaxRank);
@@ -104,7 +111,10 @@ ExperimentResult run_retrieval_experiment(const ExperimentOptions& options) {
       }
       instance_at[k] += same_instance;
       class_at[k] += same_class;
-      if (k == 3) hits += same_instance;
+      if (k == 3) {
+        hits += same_instance;
+        d_hits += same_instance;
+      }
     }
   }
   for (const auto& [c, ht] : class_top3)
@@ -119,6 +129,12 @@ ExperimentResult run_retrieval_experiment(const ExperimentOptions& options) {
   r.metrics["unseen_same_instance_top1"] = n_q ? double(instance_at[1]) / n_q : 0.0;
   r.metrics["unseen_same_class_top1"] = n_q ? double(class_at[1]) / n_q : 0.0;
   r.metrics["per_class_accuracy"] = class_top3_json;  // same instance in the top 3, per class
+  for (const auto& [d, ht] : distance_top3) {
+    char key[32];
+    std::snprintf(key, sizeof key, "%.1f", d);
+    r.metrics["unseen_same_instance_top3_by_distance"][key] =
+        ht.second ? double(ht.first) / double(ht.second) : 0.0;
+  }
   r.metrics["database_views"] = db.size();
   r.metrics["query_views"] = queries.size();
   r.metrics["query_views_undescribed"] = queries.size() - described;
@@ -147,6 +163,7 @@ ExperimentResult run_retrieval_experiment(const ExperimentOptions& options) {
                  {"distances", {1.0, 2.0, 3.5}},
                  {"database_noise", "none"},
                  {"query_noise", "kinect"},
+                 {"descriptor", "object VFH, normals r = max(5 cm, 3 cm per m of distance)"},
                  {"search", "FLANN KDTreeSingleIndex, chi-square, unlimited checks (exact)"},
                  {"specs", {"database.yaml", "queries.yaml"}}}}};
   char buf[2048];
