@@ -13,9 +13,11 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/sac_segmentation.h>
+#include <Eigen/Eigenvalues>
 
 #include "common/parallel.hpp"
 #include "core/motion/connected_regions.hpp"
+#include "recognition/segmentation/organized_clusters.hpp"
 #include "recognition/segmentation/plane_prism.hpp"
 
 namespace kinsim::recognition {
@@ -56,6 +58,7 @@ class SeededPlaneSegmentation : public pcl::SACSegmentation<pcl::PointXYZ> {
 void check(const SegmentationOptions& o) {
   if (!(o.plane_distance > 0)) throw std::invalid_argument("plane_distance must be > 0");
   if (o.plane_iterations < 1) throw std::invalid_argument("plane_iterations must be >= 1");
+  if (o.plane_samples < 0) throw std::invalid_argument("plane_samples must be >= 0");
   if (!(o.cluster_tolerance > 0)) throw std::invalid_argument("cluster_tolerance must be > 0");
   if (o.min_cluster_size < 1) throw std::invalid_argument("min_cluster_size must be >= 1");
   if (o.max_cluster_size < o.min_cluster_size)
@@ -74,10 +77,18 @@ Cloud::Ptr to_pcl(const core::OrganizedCloud& frame, const std::vector<std::uint
   return cloud;
 }
 
-/// RANSAC plane over `pixels`; fills the plane and its inliers, ascending.
+/// RANSAC plane over `pixels` (on an even sample of them when there are more than
+/// plane_samples); fills the plane and its inliers among all `pixels`, ascending.
 void fit_plane(const core::OrganizedCloud& frame, const std::vector<std::uint32_t>& pixels,
                const SegmentationOptions& o, Segmentation& out) {
   if (pixels.size() < 3) return;
+  std::vector<std::uint32_t> sample;
+  const std::size_t limit = std::size_t(o.plane_samples);
+  const std::size_t stride =
+      limit > 0 && pixels.size() > limit ? (pixels.size() + limit - 1) / limit : 1;
+  sample.reserve(pixels.size() / stride + 1);
+  for (std::size_t k = 0; k < pixels.size(); k += stride) sample.push_back(pixels[k]);
+  if (sample.size() < 3) return;
   SeededPlaneSegmentation sac(o.seed);
   sac.setOptimizeCoefficients(true);
   sac.setModelType(pcl::SACMODEL_PLANE);
@@ -85,7 +96,7 @@ void fit_plane(const core::OrganizedCloud& frame, const std::vector<std::uint32_
   sac.setDistanceThreshold(o.plane_distance);
   sac.setMaxIterations(o.plane_iterations);
   sac.setNumberOfThreads(-1);  // PCL's parallel RANSAC keeps whichever thread finishes first
-  sac.setInputCloud(to_pcl(frame, pixels));
+  sac.setInputCloud(to_pcl(frame, sample));
   pcl::PointIndices inliers;
   pcl::ModelCoefficients coefficients;
   sac.segment(inliers, coefficients);
@@ -95,9 +106,47 @@ void fit_plane(const core::OrganizedCloud& frame, const std::vector<std::uint32_
   plane /= plane.head<3>().norm();
   if (plane.head<3>().dot(frame.viewpoint) + plane[3] < 0) plane = -plane;
   out.plane = plane;
-  out.plane_indices.reserve(inliers.indices.size());
-  for (const int k : inliers.indices) out.plane_indices.push_back(pixels[std::size_t(k)]);
-  std::sort(out.plane_indices.begin(), out.plane_indices.end());
+  if (stride == 1) {
+    out.plane_indices.reserve(inliers.indices.size());
+    for (const int k : inliers.indices) out.plane_indices.push_back(pixels[std::size_t(k)]);
+    std::sort(out.plane_indices.begin(), out.plane_indices.end());
+    return;
+  }
+  // As PCL refines RANSAC's best plane on its inliers and selects them again, so here with all
+  // points: the inliers of the sample's plane among all points, the least-squares plane of
+  // those (centroid and smallest eigenvector of their scatter, summed in pixel order), and its
+  // inliers, by the test PCL's selectWithinDistance makes.
+  const auto select = [&](const Eigen::Vector4f& model) {
+    const Eigen::Vector3f n = model.head<3>();
+    std::vector<std::uint8_t> in(pixels.size(), 0);
+    parallel_for(
+        pixels.size(), o.threads,
+        [&](std::size_t k) {
+          in[k] = double(std::abs(n.dot(frame.points[pixels[k]]) + model[3])) < o.plane_distance;
+        },
+        4096);
+    std::vector<std::uint32_t> chosen;
+    for (std::size_t k = 0; k < pixels.size(); ++k)
+      if (in[k]) chosen.push_back(pixels[k]);
+    return chosen;
+  };
+  const std::vector<std::uint32_t> first = select(plane);
+  if (first.size() >= 3) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const std::uint32_t i : first) mean += frame.points[i].cast<double>();
+    mean /= double(first.size());
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    for (const std::uint32_t i : first) {
+      const Eigen::Vector3d d = frame.points[i].cast<double>() - mean;
+      scatter += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+    Eigen::Vector3d n = eigen.eigenvectors().col(0).normalized();
+    if (n.dot(plane.head<3>().cast<double>()) < 0) n = -n;
+    plane << n.cast<float>(), float(-n.dot(mean));
+    out.plane = plane;
+  }
+  out.plane_indices = select(plane);
 }
 
 /// The points left for clustering: not on the plane and, with objects_on_plane, in its prism.
@@ -169,27 +218,32 @@ Segmentation segment_objects(const core::OrganizedCloud& frame, const Segmentati
   const std::vector<std::uint32_t> left = off_plane(frame, pixels, o, seg);
   if (left.size() < std::size_t(o.min_cluster_size)) return seg;
 
-  // EuclideanClusterExtraction links points within the tolerance in space, not in the image, so
-  // a cluster survives the holes that dropouts and shadows punch in an organized frame; its
-  // clusters are the connected components of that graph, whatever order the tree returns
-  // neighbours in.
-  const Cloud::Ptr cloud = to_pcl(frame, left);
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-  tree->setInputCloud(cloud);
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
-  extraction.setClusterTolerance(o.cluster_tolerance);
-  extraction.setMinClusterSize(o.min_cluster_size);
-  extraction.setMaxClusterSize(o.max_cluster_size);
-  extraction.setSearchMethod(tree);
-  extraction.setInputCloud(cloud);
-  std::vector<pcl::PointIndices> found;
-  extraction.extract(found);
-
-  for (const pcl::PointIndices& f : found) {
-    std::vector<std::uint32_t> indices;
-    indices.reserve(f.indices.size());
-    for (const int k : f.indices) indices.push_back(left[std::size_t(k)]);
-    seg.clusters.push_back(make_cluster(frame, std::move(indices)));
+  if (frame.organized() && !o.kd_tree_clusters) {
+    for (std::vector<std::uint32_t>& c : organized_euclidean_clusters(
+             frame, left, o.cluster_tolerance, o.min_cluster_size, o.max_cluster_size))
+      seg.clusters.push_back(make_cluster(frame, std::move(c)));
+  } else {
+    // EuclideanClusterExtraction links points within the tolerance in space, not in the image,
+    // so a cluster survives the holes that dropouts and shadows punch in an organized frame;
+    // its clusters are the connected components of that graph, whatever order the tree
+    // returns neighbours in.
+    const Cloud::Ptr cloud = to_pcl(frame, left);
+    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
+    tree->setInputCloud(cloud);
+    pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
+    extraction.setClusterTolerance(o.cluster_tolerance);
+    extraction.setMinClusterSize(o.min_cluster_size);
+    extraction.setMaxClusterSize(o.max_cluster_size);
+    extraction.setSearchMethod(tree);
+    extraction.setInputCloud(cloud);
+    std::vector<pcl::PointIndices> found;
+    extraction.extract(found);
+    for (const pcl::PointIndices& f : found) {
+      std::vector<std::uint32_t> indices;
+      indices.reserve(f.indices.size());
+      for (const int k : f.indices) indices.push_back(left[std::size_t(k)]);
+      seg.clusters.push_back(make_cluster(frame, std::move(indices)));
+    }
   }
   std::sort(seg.clusters.begin(), seg.clusters.end(),
             [](const ObjectCluster& a, const ObjectCluster& b) {

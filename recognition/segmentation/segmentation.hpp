@@ -22,11 +22,22 @@ struct SegmentationOptions {
   /// and its disparity steps; objects are taller than that.
   double plane_distance = 0.02;
   int plane_iterations = 200;  ///< RANSAC's most iterations (it stops earlier when sure)
+  /// RANSAC hypothesises and scores planes on at most this many points (every k-th valid
+  /// pixel, evenly over the frame); the plane is then refitted by least squares to its inliers
+  /// among all points, which are chosen again. A table top holds tens of thousands of points,
+  /// so a sample finds it as well (within the centimetre RANSAC's seed moves it by on a noisy
+  /// frame), and a VGA frame's RANSAC runs on a fifteenth of it. 0: all points, PCL alone.
+  int plane_samples = 20000;
   /// m: points nearer than this to each other join one cluster. 2 cm bridges the Kinect's pixel
   /// spacing up to 3 m at QVGA (8 mm) and its dropouts, while objects stand apart by more.
   double cluster_tolerance = 0.02;
   int min_cluster_size = 50;  ///< points; smaller clusters are noise or slivers
   int max_cluster_size = 1 << 30;
+  /// Organized frames find each point's neighbours in an image window that holds all points
+  /// within the tolerance (organized_clusters.hpp), giving the kd-tree's clusters many times
+  /// faster; on: PCL's kd-tree anyway (the reference the window search is tested against).
+  /// Unorganized clouds always use the kd-tree.
+  bool kd_tree_clusters = false;
   /// Keep only what stands on the plane: points on the sensor's side of it, at most
   /// max_object_height above it, whose foot falls inside the convex hull of the plane's inliers
   /// (the prism of PCL's tabletop pipeline; in an organized frame, of the largest 8-connected

@@ -1,5 +1,8 @@
 #include "recognition/segmentation/segmentation.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -126,16 +129,30 @@ TEST(Segmentation, SameResultForAnyThreadCountAndRun) {
   }
 }
 
+/// How far `plane` lies from the table top's true plane at the top's centre, and the angle
+/// between their normals (rad).
+std::pair<double, double> off_table_top(const Eigen::Vector4f& plane) {
+  const Frame& f = tabletop().frame;
+  const Eigen::Isometry3d camera_from_world = f.world_from_camera.inverse();
+  const Eigen::Vector3d centre = camera_from_world * Eigen::Vector3d(1.1, 0, 0.74);
+  const Eigen::Vector3d up = camera_from_world.linear() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d n = plane.head<3>().cast<double>();
+  return {std::abs(n.dot(centre) + plane[3]), std::acos(std::min(1.0, std::abs(n.dot(up))))};
+}
+
 TEST(Segmentation, SeedPicksTheSamplesNotTheAnswer) {
   const core::OrganizedCloud cloud = to_cloud(tabletop().frame);
   SegmentationOptions o = on_table();
   const Segmentation a = segment_objects(cloud, o);
   o.seed = 987654321987ull;
   const Segmentation b = segment_objects(cloud, o);
-  ASSERT_TRUE(b.plane.has_value());
-  EXPECT_GT(a.plane->head<3>().dot(b.plane->head<3>()), 0.999f);
-  // Both are the table top, refitted to inlier sets that differ within the inlier band.
-  EXPECT_NEAR((*a.plane)[3], (*b.plane)[3], 0.5 * o.plane_distance);
+  ASSERT_TRUE(a.plane.has_value() && b.plane.has_value());
+  // Both are the table top (scenes/tabletop.yaml: its top at z = 0.74 m): within the inlier
+  // band over the whole top (0.72 m from its centre to its corners).
+  for (const Segmentation* s : {&a, &b}) {
+    const auto [offset, tilt] = off_table_top(*s->plane);
+    EXPECT_LT(offset + 0.72 * std::tan(tilt), o.plane_distance) << offset << " m, " << tilt;
+  }
   EXPECT_EQ(a.clusters.size(), b.clusters.size());
 }
 
@@ -201,6 +218,85 @@ TEST(PlanePrism, KeepsWhatStandsOverTheHull) {
   EXPECT_FALSE(prism.contains({1.1f, 0.5f, 0.1f}));   // beside the hull
   EXPECT_FALSE(PlanePrism(Eigen::Vector4f(0, 0, 1, 0), {{0, 0, 0}, {1, 1, 0}}, 0, 1)
                    .contains({0.5f, 0.5f, 0.1f}));  // no hull from two points
+}
+
+/// The clusters of one segmentation, each a sorted pixel list, in a canonical order.
+std::vector<std::vector<std::uint32_t>> cluster_sets(const Segmentation& s) {
+  std::vector<std::vector<std::uint32_t>> c;
+  for (const ObjectCluster& k : s.clusters) c.push_back(k.indices);
+  std::sort(c.begin(), c.end());
+  return c;
+}
+
+TEST(Segmentation, ImageWindowSearchGivesTheKdTreesClusters) {
+  // The VGA frame with the prism at the default and at a wide tolerance, and without it (then
+  // the wall and floor are clusters too, near and far): PCL's kd-tree and the window search
+  // must link exactly the same points.
+  const core::OrganizedCloud cloud = to_cloud(tabletop().frame);
+  for (const bool prism : {true, false})
+    for (const double tolerance : {0.02, 0.05}) {
+      if (!prism && tolerance > 0.02) continue;  // the kd-tree takes long on the whole room
+      SegmentationOptions o = prism ? on_table() : SegmentationOptions{};
+      o.cluster_tolerance = tolerance;
+      o.min_cluster_size = 1;
+      const Segmentation window = segment_objects(cloud, o);
+      o.kd_tree_clusters = true;
+      const Segmentation tree = segment_objects(cloud, o);
+      ASSERT_GT(window.clusters.size(), 1u);
+      EXPECT_EQ(cluster_sets(window), cluster_sets(tree))
+          << "prism " << prism << ", tolerance " << tolerance;
+      for (std::size_t k = 0; k < window.clusters.size(); ++k) {
+        EXPECT_EQ(window.clusters[k].indices, tree.clusters[k].indices) << "cluster " << k;
+        EXPECT_EQ(window.clusters[k].centroid, tree.clusters[k].centroid);
+      }
+    }
+}
+
+TEST(Segmentation, ImageWindowSearchKeepsTheSizeLimits) {
+  const core::OrganizedCloud cloud = to_cloud(tabletop().frame);
+  SegmentationOptions o = on_table();
+  o.min_cluster_size = 1;
+  const Segmentation all = segment_objects(cloud, o);
+  ASSERT_GE(all.clusters.size(), 3u);
+  const std::size_t largest = all.clusters.front().indices.size();
+  const std::size_t second = all.clusters[1].indices.size();
+  o.min_cluster_size = int(second);
+  o.max_cluster_size = int(largest) - 1;
+  for (const bool tree : {false, true}) {
+    o.kd_tree_clusters = tree;
+    const Segmentation s = segment_objects(cloud, o);
+    ASSERT_FALSE(s.clusters.empty());
+    for (const ObjectCluster& c : s.clusters) {
+      EXPECT_GE(c.indices.size(), second);
+      EXPECT_LT(c.indices.size(), largest);
+    }
+    EXPECT_EQ(s.clusters.front().indices, all.clusters[1].indices);
+  }
+}
+
+TEST(Segmentation, PlaneFromASampleIsTheTableTopAsFromAllPoints) {
+  // A VGA frame has about 300 000 points; RANSAC on 20 000 of them must find the table top as
+  // well as RANSAC on all of them, and the same objects on it.
+  const core::OrganizedCloud cloud = to_cloud(tabletop().frame);
+  SegmentationOptions o = on_table();
+  const Segmentation sampled = segment_objects(cloud, o);
+  o.plane_samples = 0;
+  const Segmentation full = segment_objects(cloud, o);
+  ASSERT_TRUE(sampled.plane && full.plane);
+  ASSERT_GT(full.plane_indices.size(), 20000u);  // the sample was a real subset
+  for (const Segmentation* s : {&sampled, &full}) {
+    const auto [offset, tilt] = off_table_top(*s->plane);
+    EXPECT_LT(offset + 0.72 * std::tan(tilt), o.plane_distance)
+        << (s == &full ? "all points: " : "sample: ") << offset << " m, " << tilt;
+  }
+  EXPECT_GT(double(sampled.plane_indices.size()), 0.95 * double(full.plane_indices.size()));
+  EXPECT_TRUE(std::is_sorted(sampled.plane_indices.begin(), sampled.plane_indices.end()));
+  ASSERT_EQ(sampled.clusters.size(), full.clusters.size());
+  for (std::size_t k = 0; k < full.clusters.size(); ++k) {
+    const auto [id, share] = majority(tabletop().frame, sampled.clusters[k].indices);
+    EXPECT_EQ(id, majority(tabletop().frame, full.clusters[k].indices).first);
+    EXPECT_GT(share, 0.95);
+  }
 }
 
 }  // namespace
