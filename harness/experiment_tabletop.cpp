@@ -31,6 +31,16 @@ constexpr std::uint64_t kTestSeedBase = 1000;
 /// View sphere of the CAD views: KTH renders its models all around and from above.
 constexpr double kViewDistance = 1.1;  ///< m, about the table's distance in the test frames
 const std::vector<double> kElevationsDeg = {20, 27.5, 35, 42.5, 50, 57.5, 65};
+/// Noise seeds of the training views (view i of instance s: seed kTrainingNoiseSeed + s, frame
+/// i); the test sequences draw theirs from the run's seed times 1000003.
+constexpr std::uint64_t kTrainingNoiseSeed = 0x7472u;
+
+/// Where the scenarios stand objects on the table (before their jitter), and how many
+/// held-out views of each training instance calibrate the rejection distances.
+const std::vector<Eigen::Vector2d> kTableSpots = {{-0.17, -0.3}, {0.17, 0.0},   {-0.17, 0.3},
+                                                  {0.17, -0.42}, {0.12, 0.23},  {0.17, 0.42},
+                                                  {-0.12, -0.3}, {0.12, -0.23}, {-0.12, 0.3}};
+constexpr int kHeldOutViews = 9;
 
 recognition::SegmentationOptions table_segmentation(int threads) {
   recognition::SegmentationOptions o;
@@ -43,20 +53,11 @@ recognition::SegmentationOptions table_segmentation(int threads) {
   return o;
 }
 
-/// The points of a view of the object alone, less its lowest plane_distance (the part of an
-/// object a table segmentation removes with the table).
-std::vector<std::uint32_t> object_pixels(const Frame& f, double foot) {
-  std::vector<std::uint32_t> px;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    if (f.instance_id[i] == 0 || !f.points[i].allFinite()) continue;
-    const Eigen::Vector3d w = f.world_from_camera * f.points[i].cast<double>();
-    if (w.z() > foot) px.push_back(std::uint32_t(i));
-  }
-  return px;
-}
-
 struct Training {
   recognition::CvfhRecognizer recognizer;
+  /// One recognizer per class (its views only): how far a test cluster lies from its own
+  /// class, beside how far from the nearest view of any class.
+  std::map<std::string, recognition::CvfhRecognizer> by_class;
   std::size_t views = 0, signatures = 0;
   std::vector<double> held_out_distances;  ///< nearest distances of noisy held-out views
   std::map<std::string, std::vector<double>> held_out_by_class;
@@ -67,7 +68,6 @@ Training train(int instances, int azimuth_step_deg, int threads, bool progress) 
   std::vector<recognition::CvfhView> views;
   recognition::ClusterCvfhOptions cvfh;
   cvfh.threads = threads;
-  const double foot = table_segmentation(threads).plane_distance;
   struct HeldOut {
     std::string label;
     int instance = 0;
@@ -76,23 +76,44 @@ Training train(int instances, int azimuth_step_deg, int threads, bool progress) 
   std::vector<HeldOut> held_out;
   for (const std::string& cls : kClasses)
     for (int s = 1; s <= instances; ++s) {
-      CadViewRig rig(cls, std::uint64_t(s), threads);
+      // The CAD views: the instance alone on the table, seen from the view sphere through the
+      // sensor (its noise included) and segmented as the test frames are. Every cluster that is
+      // mostly the object is a view: the Kinect's noise eats the thin rims of open vessels, so a
+      // mug or a bowl comes apart into its front wall and its inside, in training as in testing.
+      TableRig alone({TableItem{cls, std::uint64_t(s), Eigen::Vector2d::Zero(), 0.0}}, threads,
+                     SensorModel::kinect_vga());
+      int n = 0;
       for (const double el : kElevationsDeg)
-        for (int az = 0; az < 360; az += azimuth_step_deg) {
-          const Frame& f = rig.render(az * kDeg, el * kDeg, kViewDistance);
-          recognition::CvfhView v;
-          v.label = cls;
-          v.instance = s;
-          v.object_from_camera = rig.object_from_camera().matrix().cast<float>();
-          v.signatures = cluster_cvfh(frame_cloud(f), object_pixels(f, foot), cvfh);
-          if (!v.signatures.empty()) views.push_back(std::move(v));
+        for (int az = 0; az < 360; az += azimuth_step_deg, ++n) {
+          const Frame& f = alone.render(n, az * kDeg, el * kDeg, kViewDistance,
+                                        kTrainingNoiseSeed + std::uint64_t(s));
+          const core::OrganizedCloud cloud = frame_cloud(f);
+          const recognition::Segmentation seg =
+              recognition::segment_objects(cloud, table_segmentation(threads));
+          for (const recognition::ObjectCluster& c : seg.clusters) {
+            std::size_t own = 0;
+            for (const std::uint32_t px : c.indices)
+              own += f.instance_id[px] == alone.instance_of(0);
+            if (2 * own < c.indices.size()) continue;
+            recognition::CvfhView v;
+            v.label = cls;
+            v.instance = s;
+            v.object_from_camera =
+                (alone.item_pose(0).inverse() * f.world_from_camera).matrix().cast<float>();
+            v.signatures = cluster_cvfh(cloud, c.indices, cvfh);
+            if (!v.signatures.empty()) views.push_back(std::move(v));
+          }
         }
       // Held-out views of the training instance as the recognizer will meet objects: alone on
-      // the table, with the sensor's noise, segmented by the same pipeline. How far they fall
-      // from the database sets the rejection distance without looking at any test object.
-      TableRig table({TableItem{cls, std::uint64_t(s), Eigen::Vector2d::Zero(), 0.0}}, threads);
-      for (int k = 0; k < 9; ++k) {
-        const Frame& f = table.render(k, (40.0 * k + 20.0) * kDeg, std::uint64_t(s) * 7919u);
+      // the table, at the places the scenarios put objects, turned, seen from the test camera's
+      // range of azimuths, with the sensor's noise, segmented by the same pipeline. How far they
+      // fall from the database sets the rejection distance without looking at any test object.
+      for (int k = 0; k < kHeldOutViews; ++k) {
+        const Eigen::Vector2d spot = kTableSpots[std::size_t(k) % kTableSpots.size()];
+        TableRig table({TableItem{cls, std::uint64_t(s), spot, 40.0 * k * kDeg}}, threads,
+                       SensorModel::kinect_vga());
+        const double azimuth = (-30.0 + 60.0 * k / (kHeldOutViews - 1)) * kDeg;
+        const Frame& f = table.render(k, azimuth, std::uint64_t(s) * 7919u);
         const core::OrganizedCloud cloud = frame_cloud(f);
         const recognition::Segmentation seg =
             recognition::segment_objects(cloud, table_segmentation(threads));
@@ -121,6 +142,12 @@ Training train(int instances, int azimuth_step_deg, int threads, bool progress) 
         t.held_out_distances.push_back(d);
         t.held_out_by_class[h.label].push_back(d);
       }
+  }
+  for (const std::string& cls : kClasses) {
+    std::vector<recognition::CvfhView> own;
+    for (const auto& v : views)
+      if (v.label == cls) own.push_back(v);
+    t.by_class[cls].train(std::move(own));
   }
   t.recognizer.train(std::move(views));
   std::sort(t.held_out_distances.begin(), t.held_out_distances.end());
@@ -170,7 +197,17 @@ bool is_known(const std::string& name) {
   return std::find(kClasses.begin(), kClasses.end(), name) != kClasses.end();
 }
 
+/// What one test cluster of a known object looked like to the recognizer.
+struct ClusterStat {
+  std::size_t points = 0;
+  double share_of_visible = 0;  ///< the cluster's pixels of its object / the object's visible
+  double purity = 0;            ///< share of the cluster's pixels from its object
+  double nearest = 0;           ///< L1 to the nearest training view of any class
+  double own_class = 0;         ///< L1 to the nearest training view of its own class
+};
+
 struct Tally {
+  std::map<std::string, std::vector<ClusterStat>> clusters;  ///< per true class
   int frames = 0;
   int present = 0, correct_a = 0, correct_b = 0;
   int fp_a = 0, fp_b = 0;
@@ -179,6 +216,7 @@ struct Tally {
   /// fragments) -> what method A called it.
   std::map<std::string, std::map<std::string, int>> confusion_a;
   void add(const Tally& o) {
+    for (const auto& [c, v] : o.clusters) clusters[c].insert(clusters[c].end(), v.begin(), v.end());
     for (const auto& [truth, row] : o.confusion_a)
       for (const auto& [label, n] : row) confusion_a[truth][label] += n;
     frames += o.frames, present += o.present, correct_a += o.correct_a;
@@ -198,9 +236,10 @@ struct Tally {
 /// methods are scored on the frames with a full window behind them (from the window's last
 /// frame on), so they answer for the same frames.
 Tally run_sequence(const std::string& scenario, std::uint64_t seed, int frames,
-                   const recognition::CvfhRecognizer& recognizer, int threads) {
+                   const Training& training, int threads) {
+  const recognition::CvfhRecognizer& recognizer = training.recognizer;
   const std::vector<TableItem> items = scenario_items(scenario, seed);
-  TableRig rig(items, threads);
+  TableRig rig(items, threads, SensorModel::kinect_vga());
   procedural::ParameterDraw d("tabletop camera " + scenario, seed);
   const double start = d.uniform(-25, 25) * kDeg, step = d.uniform(0.8, 1.5) * kDeg;
   const double direction = d.chance(0.5) ? 1.0 : -1.0;
@@ -216,6 +255,7 @@ Tally run_sequence(const std::string& scenario, std::uint64_t seed, int frames,
     const recognition::Segmentation s = recognition::segment_objects(cloud, seg);
     std::vector<recognition::Observation> obs;
     std::vector<int> truth;  ///< item index each cluster mostly shows; -1: none
+    std::vector<ClusterStat> stats;
     for (const recognition::ObjectCluster& c : s.clusters) {
       std::map<int, int> counts;
       for (const std::uint32_t px : c.indices) ++counts[f.instance_id[px]];
@@ -224,10 +264,21 @@ Tally run_sequence(const std::string& scenario, std::uint64_t seed, int frames,
         if (k > n) best = id, n = k;
       const int item = best - int(rig.instance_of(0));
       truth.push_back(item >= 0 && item < int(items.size()) ? item : -1);
+      const std::vector<core::VfhSignature> signatures = cluster_cvfh(cloud, c.indices, cvfh);
+      const recognition::CvfhMatch m = recognizer.match(signatures);
       recognition::Observation o;
       o.centroid = c.centroid;
-      o.label = recognizer.match(cluster_cvfh(cloud, c.indices, cvfh)).label;
+      o.label = m.label;
       obs.push_back(o);
+      ClusterStat st;
+      st.points = c.indices.size();
+      st.purity = double(n) / double(c.indices.size());
+      st.share_of_visible = n;  // divided by the object's visible pixels below
+      st.nearest = m.distance;
+      const int k = truth.back();
+      if (k >= 0 && is_known(items[std::size_t(k)].name))
+        st.own_class = training.by_class.at(items[std::size_t(k)].name).match(signatures).distance;
+      stats.push_back(st);
     }
     const std::vector<recognition::TrackedDecision> b = validator.update(obs);
     if (i < 4) continue;  // method B has no full window yet
@@ -242,6 +293,11 @@ Tally run_sequence(const std::string& scenario, std::uint64_t seed, int frames,
     for (std::size_t k = 0; k < obs.size(); ++k) {
       const std::string truth_label = truth[k] >= 0 ? items[std::size_t(truth[k])].name : "";
       ++t.confusion_a[truth_label.empty() ? "background" : truth_label][obs[k].label];
+      if (truth[k] >= 0 && is_known(truth_label)) {
+        ClusterStat st = stats[k];
+        st.share_of_visible /= std::max(1, visible[std::size_t(truth[k])]);
+        t.clusters[truth_label].push_back(st);
+      }
       if (obs[k].label != "unknown") {
         if (obs[k].label == truth_label)
           hit_a[std::size_t(truth[k])] = 1;
@@ -299,18 +355,17 @@ ExperimentResult run_tabletop_experiment(const ExperimentOptions& options) {
   nlohmann::json per_scenario = nlohmann::json::object();
   r.markdown =
       "CVFH (corrected mode, percent bins, 5 mm voxel grid) nearest neighbour, L1 on a FLANN "
-      "kd-tree, trained on "
-      "noise-free CAD views of " +
+      "kd-tree, trained on CAD views of " +
       std::to_string(instances) +
-      " instances per class; tested on unseen instances, Kinect "
-      "noise, QVGA, camera circling the table by about 1 deg a frame.\n\n"
+      " instances per class, each alone on the table, seen through the Kinect (VGA, its noise) "
+      "from a view sphere and segmented as the test frames are; tested on unseen instances, "
+      "VGA with Kinect noise, camera circling the table by about 1 deg a frame.\n\n"
       "| scenario | frames | objects | rate A | rate B | FP/frame A | FP/frame B |\n"
       "|---|---|---|---|---|---|---|\n";
   for (const std::string& sc : scenarios) {
     Tally s;
     for (int q = 0; q < sequences; ++q)
-      s.add(
-          run_sequence(sc, options.seed + std::uint64_t(q), frames, t.recognizer, options.threads));
+      s.add(run_sequence(sc, options.seed + std::uint64_t(q), frames, t, options.threads));
     if (options.progress)
       std::fprintf(stderr, "tabletop: %s rate A %.3f B %.3f, FP/frame A %.3f B %.3f\n", sc.c_str(),
                    s.rate_a(), s.rate_b(), s.fpf_a(), s.fpf_b());
@@ -344,7 +399,10 @@ ExperimentResult run_tabletop_experiment(const ExperimentOptions& options) {
                 "Targets: recognition rate >= 0.9 with method B, fewer false positives per "
                 "frame with B than with A. KTH reports method B removing most single-frame "
                 "false positives.\n";
-  r.details = {{"training_views", t.views},
+  r.details = {{"resolution", "VGA"},
+               {"view_elevations_deg", kElevationsDeg},
+               {"view_azimuth_step_deg", azimuth_step},
+               {"training_views", t.views},
                {"training_signatures", t.signatures},
                {"reject_distance_l1", reject},
                {"reject_distance_l1_per_class", class_reject},
@@ -355,6 +413,32 @@ ExperimentResult run_tabletop_experiment(const ExperimentOptions& options) {
                {"frames_per_sequence", frames},
                {"scored_from_frame", 4},
                {"confusion_a", all.confusion_a}};
+  // Per true class, medians over the test clusters of known objects: what the errors come from.
+  nlohmann::json cluster_stats = nlohmann::json::object();
+  for (auto& [c, v] : all.clusters) {
+    const auto median = [&](auto field) {
+      std::vector<double> x;
+      for (const ClusterStat& st : v) x.push_back(double(field(st)));
+      std::sort(x.begin(), x.end());
+      return percentile(x, 0.5);
+    };
+    int merged = 0, rejected_own = 0;
+    for (const ClusterStat& st : v) {
+      merged += st.purity < 0.8;
+      rejected_own += st.own_class > t.recognizer.reject_distance(c);
+    }
+    cluster_stats[c] = {
+        {"clusters", v.size()},
+        {"median_points", median([](const ClusterStat& s) { return s.points; })},
+        {"median_share_of_visible",
+         median([](const ClusterStat& s) { return s.share_of_visible; })},
+        {"merged", merged},
+        {"median_nearest_l1", median([](const ClusterStat& s) { return s.nearest; })},
+        {"median_own_class_l1", median([](const ClusterStat& s) { return s.own_class; })},
+        {"own_class_beyond_reject", rejected_own},
+        {"reject_l1", t.recognizer.reject_distance(c)}};
+  }
+  r.details["test_clusters"] = cluster_stats;
   Plot plot;
   plot.title = "Tabletop recognition: method A vs B";
   plot.x_label = "scenario (0 objects, 1 distractors, 2 occlusion)";

@@ -58,41 +58,8 @@ core::OrganizedCloud frame_cloud(const Frame& frame) {
   return c;
 }
 
-CadViewRig::CadViewRig(const std::string& name, std::uint64_t seed, int threads)
-    : noise_(kinect_noise()) {
-  auto model = std::make_shared<Model>(procedural::build_household_object(name, seed));
-  Eigen::AlignedBox3f box;
-  box.setEmpty();
-  for (const ModelPart& p : model->parts)
-    for (const Eigen::Vector3f& v : p.mesh.vertices) box.extend(v);
-  centre_ = box.center().cast<double>();
-  world_ =
-      World::assemble({object(name, name, model, Eigen::Isometry3d::Identity(), {200, 200, 200})},
-                      Trajectory(Eigen::Isometry3d::Identity()));
-  caster_ = std::make_unique<Caster>(world_, CastOptions{threads, CastStrategy::kInstanced});
-  caster_->update(0.0);
-}
-
-void CadViewRig::cast(double azimuth, double elevation, double distance) {
-  const Eigen::Isometry3d pose = camera_around(centre_, azimuth, elevation, distance);
-  caster_->cast(SensorModel::kinect_qvga(), pose, frame_);
-  frame_.world_from_camera = pose;
-}
-
-const Frame& CadViewRig::render(double azimuth, double elevation, double distance) {
-  cast(azimuth, elevation, distance);
-  return frame_;
-}
-
-const Frame& CadViewRig::render_noisy(double azimuth, double elevation, double distance,
-                                      std::uint64_t seed, int index) {
-  cast(azimuth, elevation, distance);
-  frame_.index = index;
-  noise_.apply(frame_, *caster_, seed);
-  return frame_;
-}
-
-TableRig::TableRig(const std::vector<TableItem>& items, int threads) : noise_(kinect_noise()) {
+TableRig::TableRig(const std::vector<TableItem>& items, int threads, const SensorModel& sensor)
+    : noise_(kinect_noise()), sensor_(sensor) {
   std::vector<WorldObject> objects;
   objects.push_back(object("floor", "floor", mesh_model(primitives::plane(8, 8), "floor"),
                            Eigen::Isometry3d::Identity(), {140, 130, 120}));
@@ -118,6 +85,7 @@ TableRig::TableRig(const std::vector<TableItem>& items, int threads) : noise_(ki
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translate(kTableCentre + Eigen::Vector3d(item.position.x(), item.position.y(), 0));
     pose.rotate(Eigen::AngleAxisd(item.yaw, Eigen::Vector3d::UnitZ()));
+    item_poses_.push_back(pose);
     auto model = std::make_shared<Model>(procedural::build_household_object(item.name, item.seed));
     WorldObject o = object(item.name, item.name, model, pose, {200, 200, 200});
     o.color.reset();  // the generator's own colour
@@ -130,9 +98,13 @@ TableRig::TableRig(const std::vector<TableItem>& items, int threads) : noise_(ki
 
 const Frame& TableRig::render(int index, double azimuth, std::uint64_t seed) {
   // A robot's head at the table: 0.95 m from its centre, 0.6 m above its top.
-  const double distance = std::hypot(0.95, 0.6), elevation = std::atan2(0.6, 0.95);
+  return render(index, azimuth, std::atan2(0.6, 0.95), std::hypot(0.95, 0.6), seed);
+}
+
+const Frame& TableRig::render(int index, double azimuth, double elevation, double distance,
+                              std::uint64_t seed) {
   const Eigen::Isometry3d pose = camera_around(kTableCentre, azimuth, elevation, distance);
-  caster_->cast(SensorModel::kinect_qvga(), pose, frame_);
+  caster_->cast(sensor_, pose, frame_);
   frame_.world_from_camera = pose;
   frame_.index = index;
   noise_.apply(frame_, *caster_, seed);

@@ -1,7 +1,7 @@
 #pragma once
-/// The tabletop experiment's renders (KTH §5.2): CAD views of one household object alone,
-/// noise-free, from a view sphere (training), and a furnished table with objects seen by a
-/// slowly moving Kinect with its noise (testing).
+/// The tabletop experiment's renders (KTH §5.2): a furnished table with household objects on
+/// it, seen by a Kinect with its noise, from a view sphere around the table's centre (training
+/// views of one object) or from a robot's head circling it slowly (testing).
 
 #include <cstdint>
 #include <memory>
@@ -30,35 +30,21 @@ struct TableItem {
 /// The frame's points as the core sees them.
 core::OrganizedCloud frame_cloud(const Frame& frame);
 
-/// One object alone in an empty world, cast from any viewpoint, without noise.
-class CadViewRig {
- public:
-  CadViewRig(const std::string& name, std::uint64_t seed, int threads);
-  /// The view from `distance` metres at azimuth and elevation (rad) around the model's centre.
-  const Frame& render(double azimuth, double elevation, double distance);
-  /// The same view with the Kinect's noise (seeded by `seed` and the view's number `index`).
-  const Frame& render_noisy(double azimuth, double elevation, double distance, std::uint64_t seed,
-                            int index);
-  /// Pose of the optical frame in the object's frame for the last render.
-  const Eigen::Isometry3d& object_from_camera() const { return frame_.world_from_camera; }
-
- private:
-  void cast(double azimuth, double elevation, double distance);
-  World world_;
-  std::unique_ptr<Caster> caster_;
-  NoiseModel noise_;
-  Eigen::Vector3d centre_;
-  Frame frame_;
-};
-
 /// A table (top 1.2 x 0.8 m at 0.74 m) with a floor and a wall behind it, the items on it, seen
 /// from `radius` m away at `height` m, the camera circling the table at azimuth(i) looking at
 /// its centre.
 class TableRig {
  public:
-  TableRig(const std::vector<TableItem>& items, int threads);
+  TableRig(const std::vector<TableItem>& items, int threads,
+           const SensorModel& sensor = SensorModel::kinect_qvga());
   /// Frame i with the camera at `azimuth` rad around the table, Kinect noise seeded by `seed`.
   const Frame& render(int index, double azimuth, std::uint64_t seed);
+  /// Frame i from anywhere on a view sphere around the table's centre: `distance` m away at
+  /// `azimuth` and `elevation` (rad), Kinect noise seeded by `seed`.
+  const Frame& render(int index, double azimuth, double elevation, double distance,
+                      std::uint64_t seed);
+  /// Pose of items[k] in the world (the frames' world_from_camera is in the same frame).
+  const Eigen::Isometry3d& item_pose(std::size_t k) const { return item_poses_[k]; }
   /// Instance id of items[k] in the frames.
   std::uint16_t instance_of(std::size_t k) const { return std::uint16_t(first_item_id_ + k); }
 
@@ -66,8 +52,10 @@ class TableRig {
   World world_;
   std::unique_ptr<Caster> caster_;
   NoiseModel noise_;
+  SensorModel sensor_;
   Frame frame_;
   std::uint16_t first_item_id_ = 0;
+  std::vector<Eigen::Isometry3d> item_poses_;
 };
 
 }  // namespace kinsim::cli
