@@ -8,6 +8,7 @@
 #include "common/stopwatch.hpp"
 #include "harness/bench_suite.hpp"
 #include "harness/command.hpp"
+#include "harness/svg_plot.hpp"
 #include "render/io/atomic_file.hpp"
 
 namespace kinsim::cli {
@@ -16,21 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
-}
 
 std::string md_cell(std::string s) {
   for (std::size_t p = 0; (p = s.find('|', p)) != std::string::npos; p += 2) s.replace(p, 1, "\\|");
@@ -48,12 +34,12 @@ ReportTable machine_table(const json& m) {
 }
 
 void html_table(std::ostringstream& o, const ReportTable& t) {
-  o << "<h3>" << html_escape(t.title) << "</h3>\n<table>\n<tr>";
-  for (const std::string& h : t.header) o << "<th>" << html_escape(h) << "</th>";
+  o << "<h3>" << xml_escape(t.title) << "</h3>\n<table>\n<tr>";
+  for (const std::string& h : t.header) o << "<th>" << xml_escape(h) << "</th>";
   o << "</tr>\n";
   for (const auto& row : t.rows) {
     o << "<tr>";
-    for (const std::string& c : row) o << "<td>" << html_escape(c) << "</td>";
+    for (const std::string& c : row) o << "<td>" << xml_escape(c) << "</td>";
     o << "</tr>\n";
   }
   o << "</table>\n";
@@ -86,12 +72,12 @@ void write_bench_report(const fs::path& dir, const json& bench) {
   std::ostringstream html, md;
   const json& machine = bench["machine"];
   const std::string title = "kinsim " + text_of(machine["kinsim_version"]) + " benchmark report";
-  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << html_escape(title)
+  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << xml_escape(title)
        << "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto}"
           "table{border-collapse:collapse;margin-bottom:1em}td,th{border:1px solid #ccc;"
           "padding:3px 8px;text-align:right}td:first-child,th:first-child{text-align:left}"
           "</style></head><body>\n<h1>"
-       << html_escape(title) << "</h1>\n<p>" << html_escape(text_of(machine["date"]))
+       << xml_escape(title) << "</h1>\n<p>" << xml_escape(text_of(machine["date"]))
        << (bench["quick"].get<bool>() ? ", quick run (fewer frames, radii and repeats)" : "")
        << ". Times are medians; ratios are PCL's time over kinsim's, measured in the same run."
        << "</p>\n";
@@ -103,12 +89,12 @@ void write_bench_report(const fs::path& dir, const json& bench) {
   for (const BenchSuite& s : bench_suites()) {
     if (!bench.contains(s.name)) continue;
     const json& r = bench[s.name];
-    html << "<h2>" << html_escape(s.name) << ": " << html_escape(s.what) << "</h2>\n";
+    html << "<h2>" << xml_escape(s.name) << ": " << xml_escape(s.what) << "</h2>\n";
     md << "## " << s.name << ": " << s.what << "\n\n";
     if (s.tables) {
       for (const ReportTable& t : s.tables(r)) html_table(html, t), md_table(md, t);
     } else {
-      html << "<pre>" << html_escape(r.dump(2)) << "</pre>\n";
+      html << "<pre>" << xml_escape(r.dump(2)) << "</pre>\n";
       md << "```json\n" << r.dump(2) << "\n```\n\n";
     }
     if (s.plots)

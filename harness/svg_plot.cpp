@@ -8,6 +8,22 @@
 
 namespace kinsim::cli {
 
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+
 namespace {
 
 /// 1, 2 or 5 times a power of ten, about `count` ticks over [lo, hi].
@@ -23,21 +39,6 @@ std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", std::abs(v) < 1e-12 ? 0.0 : v);
   return buf;
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 }  // namespace
@@ -86,7 +87,7 @@ std::string Plot::svg(int width, int height) const {
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
     << "<text x=\"" << width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">"
-    << escape(title) << "</text>\n";
+    << xml_escape(title) << "</text>\n";
   const double xs = tick_step(x0, x1, 8);
   for (double t = std::ceil(x0 / xs) * xs; t <= x1 + 1e-9 * xs; t += xs)
     o << "<line x1=\"" << X(t) << "\" y1=\"" << top << "\" x2=\"" << X(t) << "\" y2=\"" << top + ph
@@ -99,15 +100,15 @@ std::string Plot::svg(int width, int height) const {
   o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
     << "\" fill=\"none\" stroke=\"#444\"/>\n"
     << "<text x=\"" << left + pw / 2 << "\" y=\"" << height - 14 << "\" text-anchor=\"middle\">"
-    << escape(x_label) << "</text>\n"
+    << xml_escape(x_label) << "</text>\n"
     << "<text transform=\"translate(18," << top + ph / 2
-    << ") rotate(-90)\" text-anchor=\"middle\">" << escape(y_label) << "</text>\n";
+    << ") rotate(-90)\" text-anchor=\"middle\">" << xml_escape(y_label) << "</text>\n";
   for (std::size_t k = 0; k < markers.size(); ++k)  // labels staggered so they never overlap
     o << "<line x1=\"" << X(markers[k].first) << "\" y1=\"" << top << "\" x2=\""
       << X(markers[k].first) << "\" y2=\"" << top + ph
       << "\" stroke=\"#d62728\" stroke-dasharray=\"4 3\"/><text x=\"" << X(markers[k].first) + 3
       << "\" y=\"" << top + 12 + 13 * k << "\" fill=\"#d62728\" font-size=\"10\">"
-      << escape(markers[k].second) << "</text>\n";
+      << xml_escape(markers[k].second) << "</text>\n";
   int legend = 0;
   for (const PlotSeries& s : series) {
     std::ostringstream pts;
@@ -132,7 +133,7 @@ std::string Plot::svg(int width, int height) const {
     else
       o << "<circle cx=\"" << lx + 11 << "\" cy=\"" << ly << "\" r=\"4\" fill=\"" << s.color
         << "\"/>\n";
-    o << "<text x=\"" << lx + 28 << "\" y=\"" << ly + 4 << "\">" << escape(s.label) << "</text>\n";
+    o << "<text x=\"" << lx + 28 << "\" y=\"" << ly + 4 << "\">" << xml_escape(s.label) << "</text>\n";
   }
   o << "</svg>\n";
   return o.str();

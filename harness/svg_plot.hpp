@@ -7,6 +7,9 @@
 
 namespace kinsim::cli {
 
+/// `s` with <, > and & written as entities: safe as SVG or HTML text.
+std::string xml_escape(const std::string& s);
+
 struct PlotSeries {
   std::string label;
   std::vector<double> x, y;
