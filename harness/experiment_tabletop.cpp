@@ -87,7 +87,7 @@ Training train(int instances, int azimuth_step_deg, int threads, bool progress) 
         for (int az = 0; az < 360; az += azimuth_step_deg, ++n) {
           const Frame& f = alone.render(n, az * kDeg, el * kDeg, kViewDistance,
                                         kTrainingNoiseSeed + std::uint64_t(s));
-          const core::OrganizedCloud cloud = frame_cloud(f);
+          const core::OrganizedCloud cloud = organized_cloud(f);
           const recognition::Segmentation seg =
               recognition::segment_objects(cloud, table_segmentation(threads));
           for (const recognition::ObjectCluster& c : seg.clusters) {
@@ -114,7 +114,7 @@ Training train(int instances, int azimuth_step_deg, int threads, bool progress) 
                        SensorModel::kinect_vga());
         const double azimuth = (-30.0 + 60.0 * k / (kHeldOutViews - 1)) * kDeg;
         const Frame& f = table.render(k, azimuth, std::uint64_t(s) * 7919u);
-        const core::OrganizedCloud cloud = frame_cloud(f);
+        const core::OrganizedCloud cloud = organized_cloud(f);
         const recognition::Segmentation seg =
             recognition::segment_objects(cloud, table_segmentation(threads));
         if (seg.clusters.empty()) continue;
@@ -251,7 +251,7 @@ Tally run_sequence(const std::string& scenario, std::uint64_t seed, int frames,
   Tally t;
   for (int i = 0; i < frames; ++i) {
     const Frame& f = rig.render(i, start + direction * step * i, seed * 1000003u);
-    const core::OrganizedCloud cloud = frame_cloud(f);
+    const core::OrganizedCloud cloud = organized_cloud(f);
     const recognition::Segmentation s = recognition::segment_objects(cloud, seg);
     std::vector<recognition::Observation> obs;
     std::vector<int> truth;  ///< item index each cluster mostly shows; -1: none

@@ -16,4 +16,10 @@ inline void to_organized_cloud(const Frame& frame, core::OrganizedCloud& cloud) 
   cloud.viewpoint = Eigen::Vector3f::Zero();
 }
 
+inline core::OrganizedCloud organized_cloud(const Frame& frame) {
+  core::OrganizedCloud cloud;
+  to_organized_cloud(frame, cloud);
+  return cloud;
+}
+
 }  // namespace kinsim::cli

@@ -49,15 +49,6 @@ Eigen::Isometry3d camera_around(const Eigen::Vector3d& centre, double azimuth, d
 
 }  // namespace
 
-core::OrganizedCloud frame_cloud(const Frame& frame) {
-  core::OrganizedCloud c;
-  c.width = frame.width();
-  c.height = frame.height();
-  c.points = frame.points;
-  c.intrinsics = {frame.sensor.fx, frame.sensor.fy, frame.sensor.cx, frame.sensor.cy};
-  return c;
-}
-
 TableRig::TableRig(const std::vector<TableItem>& items, int threads, const SensorModel& sensor)
     : noise_(kinect_noise()), sensor_(sensor) {
   std::vector<WorldObject> objects;

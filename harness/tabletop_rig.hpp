@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "core/cloud/organized_cloud.hpp"
+#include "harness/frame_cloud.hpp"
 #include "render/cast/caster.hpp"
 #include "render/frame/frame.hpp"
 #include "render/noise/noise_model.hpp"
@@ -26,9 +27,6 @@ struct TableItem {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   double yaw = 0;  ///< rad about the vertical
 };
-
-/// The frame's points as the core sees them.
-core::OrganizedCloud frame_cloud(const Frame& frame);
 
 /// A table (top 1.2 x 0.8 m at 0.74 m) with a floor and a wall behind it, the items on it, seen
 /// from `radius` m away at `height` m, the camera circling the table at azimuth(i) looking at

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "harness/frame_cloud.hpp"
 #include "render/scene/default_scene.hpp"
 #include "render/scene/scene_spec.hpp"
 #include "render/scene/world.hpp"
@@ -13,15 +14,6 @@
 
 namespace kinsim::recognition {
 namespace {
-
-core::OrganizedCloud to_cloud(const Frame& f) {
-  core::OrganizedCloud c;
-  c.width = f.width();
-  c.height = f.height();
-  c.points = f.points;
-  c.intrinsics = {f.sensor.fx, f.sensor.fy, f.sensor.cx, f.sensor.cy};
-  return c;
-}
 
 /// The default scene (Kinect noise on) at frame `index`, with or without its rolling ball. The
 /// two renders share the seed, so the empty scene's noise is that of another capture of the
@@ -49,7 +41,7 @@ TEST(BackgroundSubtraction, FindsTheDefaultScenesBall) {
   for (const int index : {0, 15}) {
     const Frame frame = render_default(index, true);
     const std::vector<std::uint8_t> mask =
-        foreground_mask(to_cloud(background), to_cloud(frame), {});
+        foreground_mask(cli::organized_cloud(background), cli::organized_cloud(frame), {});
     std::size_t hits = 0, flagged = 0, truth = 0;
     for (std::size_t i = 0; i < mask.size(); ++i) {
       const bool is_ball = frame.instance_id[i] == ball && frame.points[i].allFinite();
@@ -70,13 +62,13 @@ TEST(BackgroundSubtraction, FindsTheDefaultScenesBall) {
 TEST(BackgroundSubtraction, EmptySceneAgainstItselfIsBackground) {
   // Two captures of the empty room (frames 0 and 20: different noise, nothing moved).
   const Frame a = render_default(0, false), b = render_default(20, false);
-  const std::vector<std::uint8_t> mask = foreground_mask(to_cloud(a), to_cloud(b), {});
+  const std::vector<std::uint8_t> mask = foreground_mask(cli::organized_cloud(a), cli::organized_cloud(b), {});
   EXPECT_EQ(std::count(mask.begin(), mask.end(), 1), 0);
 }
 
 TEST(BackgroundSubtraction, SameMaskForAnyThreadCount) {
-  const core::OrganizedCloud bg = to_cloud(render_default(0, false));
-  const core::OrganizedCloud f = to_cloud(render_default(5, true));
+  const core::OrganizedCloud bg = cli::organized_cloud(render_default(0, false));
+  const core::OrganizedCloud f = cli::organized_cloud(render_default(5, true));
   BackgroundOptions one, two;
   one.threads = 1, two.threads = 2;
   EXPECT_EQ(foreground_mask(bg, f, one), foreground_mask(bg, f, two));

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "harness/frame_cloud.hpp"
 #include "recognition/segmentation/plane_prism.hpp"
 #include "render/scene/scene_spec.hpp"
 #include "render/scene/world.hpp"
@@ -17,15 +18,6 @@
 
 namespace kinsim::recognition {
 namespace {
-
-core::OrganizedCloud to_cloud(const Frame& f) {
-  core::OrganizedCloud c;
-  c.width = f.width();
-  c.height = f.height();
-  c.points = f.points;
-  c.intrinsics = {f.sensor.fx, f.sensor.fy, f.sensor.cx, f.sensor.cy};
-  return c;
-}
 
 /// scenes/tabletop.yaml (five objects on a table, a wall behind, the floor below) with the
 /// Kinect's noise.
@@ -70,7 +62,7 @@ SegmentationOptions on_table() {
 
 TEST(Segmentation, TabletopObjectsAreOneClusterEach) {
   const Tabletop& t = tabletop();
-  const Segmentation s = segment_objects(to_cloud(t.frame), on_table());
+  const Segmentation s = segment_objects(cli::organized_cloud(t.frame), on_table());
   ASSERT_TRUE(s.plane.has_value());
   EXPECT_EQ(majority(t.frame, s.plane_indices).first, t.table);
   EXPECT_GT(majority(t.frame, s.plane_indices).second, 0.9);
@@ -90,7 +82,7 @@ TEST(Segmentation, TabletopObjectsAreOneClusterEach) {
 
 TEST(Segmentation, ClusterCentroidAndBoundsAreThoseOfItsPoints) {
   const Tabletop& t = tabletop();
-  const Segmentation s = segment_objects(to_cloud(t.frame), on_table());
+  const Segmentation s = segment_objects(cli::organized_cloud(t.frame), on_table());
   for (const ObjectCluster& c : s.clusters) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (const std::uint32_t i : c.indices) {
@@ -105,7 +97,7 @@ TEST(Segmentation, ClusterCentroidAndBoundsAreThoseOfItsPoints) {
 
 TEST(Segmentation, WithoutThePrismTheWallIsAClusterToo) {
   const Tabletop& t = tabletop();
-  const Segmentation s = segment_objects(to_cloud(t.frame), SegmentationOptions{});
+  const Segmentation s = segment_objects(cli::organized_cloud(t.frame), SegmentationOptions{});
   EXPECT_GT(s.clusters.size(), t.objects.size());
   std::set<int> ids;
   for (const ObjectCluster& c : s.clusters) ids.insert(majority(t.frame, c.indices).first);
@@ -113,7 +105,7 @@ TEST(Segmentation, WithoutThePrismTheWallIsAClusterToo) {
 }
 
 TEST(Segmentation, SameResultForAnyThreadCountAndRun) {
-  const core::OrganizedCloud cloud = to_cloud(tabletop().frame);
+  const core::OrganizedCloud cloud = cli::organized_cloud(tabletop().frame);
   SegmentationOptions o = on_table();
   o.threads = 1;
   const Segmentation a = segment_objects(cloud, o);
@@ -141,7 +133,7 @@ std::pair<double, double> off_table_top(const Eigen::Vector4f& plane) {
 }
 
 TEST(Segmentation, SeedPicksTheSamplesNotTheAnswer) {
-  const core::OrganizedCloud cloud = to_cloud(tabletop().frame);
+  const core::OrganizedCloud cloud = cli::organized_cloud(tabletop().frame);
   SegmentationOptions o = on_table();
   const Segmentation a = segment_objects(cloud, o);
   o.seed = 987654321987ull;
@@ -232,7 +224,7 @@ TEST(Segmentation, ImageWindowSearchGivesTheKdTreesClusters) {
   // The VGA frame with the prism at the default and at a wide tolerance, and without it (then
   // the wall and floor are clusters too, near and far): PCL's kd-tree and the window search
   // must link exactly the same points.
-  const core::OrganizedCloud cloud = to_cloud(tabletop().frame);
+  const core::OrganizedCloud cloud = cli::organized_cloud(tabletop().frame);
   for (const bool prism : {true, false})
     for (const double tolerance : {0.02, 0.05}) {
       if (!prism && tolerance > 0.02) continue;  // the kd-tree takes long on the whole room
@@ -253,7 +245,7 @@ TEST(Segmentation, ImageWindowSearchGivesTheKdTreesClusters) {
 }
 
 TEST(Segmentation, ImageWindowSearchKeepsTheSizeLimits) {
-  const core::OrganizedCloud cloud = to_cloud(tabletop().frame);
+  const core::OrganizedCloud cloud = cli::organized_cloud(tabletop().frame);
   SegmentationOptions o = on_table();
   o.min_cluster_size = 1;
   const Segmentation all = segment_objects(cloud, o);
@@ -277,7 +269,7 @@ TEST(Segmentation, ImageWindowSearchKeepsTheSizeLimits) {
 TEST(Segmentation, PlaneFromASampleIsTheTableTopAsFromAllPoints) {
   // A VGA frame has about 300 000 points; RANSAC on 20 000 of them must find the table top as
   // well as RANSAC on all of them, and the same objects on it.
-  const core::OrganizedCloud cloud = to_cloud(tabletop().frame);
+  const core::OrganizedCloud cloud = cli::organized_cloud(tabletop().frame);
   SegmentationOptions o = on_table();
   const Segmentation sampled = segment_objects(cloud, o);
   o.plane_samples = 0;
