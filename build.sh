@@ -34,7 +34,14 @@ install_packages() {
 
 configure_and_build() {
   install_packages
-  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release "$@"
+  local launcher=()
+  # A compiler cache, when the machine has one, makes rebuilds of unchanged files free; paths
+  # under the checkout are hashed relative to it, so every clone shares the cache.
+  if command -v ccache >/dev/null 2>&1; then
+    export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
+    launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  fi
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@"
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
