@@ -63,20 +63,48 @@ void embree_tile_loop(RTCScene scene, const SensorModel& s, const Eigen::Isometr
   });
 }
 
+struct NoisyTiming {
+  double ms = 0, cpu_ms = 0;
+  NoiseStageTimes stages;  ///< medians of each noise stage's wall time
+};
+
 struct Timing {
   double ms = 0, embree_ms = 0, noise_ms = 0;
   /// Process CPU time per frame (all threads): steadier than wall time on a shared machine.
   double cpu_ms = 0, cpu_noise_ms = 0;
   NoiseStageTimes stages;  ///< medians of each noise stage's wall time
+  double fast_noise_ms = 0;  ///< the same frames with `kinect-fast`
 };
+
+/// Median wall and CPU time per frame of the scene rendered with `noise`.
+NoisyTiming time_noisy(const SceneSpec& spec, const NoiseConfig& noise, CastStrategy strategy,
+                       int threads, int frames, int warmup) {
+  SceneSpec with_noise = spec;
+  with_noise.noise = noise;
+  SequenceRenderer renderer(with_noise, RenderOptions{threads, strategy});
+  std::vector<double> wall, cpu_time, lateral, shadow, window, per_pixel;
+  Frame f;
+  for (int i = 0; i < warmup + frames; ++i) {
+    Stopwatch sw;
+    CpuStopwatch cpu;
+    renderer.render(i % spec.frames, f);
+    const double ms = sw.millis(), cpu_ms = cpu.millis();
+    if (i < warmup) continue;
+    wall.push_back(ms), cpu_time.push_back(cpu_ms);
+    const NoiseStageTimes& st = renderer.noise().last_stage_times();
+    lateral.push_back(st.lateral), shadow.push_back(st.shadow);
+    window.push_back(st.window), per_pixel.push_back(st.per_pixel);
+  }
+  return {median(wall), median(cpu_time),
+          {median(lateral), median(shadow), median(window), median(per_pixel)}};
+}
 
 /// The clean sensor (noise: none) beside Embree's bare loop, then the same scene with noise.
 Timing time_strategy(const SceneSpec& spec, const NoiseConfig& noise, CastStrategy strategy,
                      int threads, int frames) {
   SceneSpec clean = spec;
   clean.noise = NoiseConfig{};
-  std::vector<double> ours, bare, noisy, ours_cpu, noisy_cpu;
-  std::vector<double> lateral, shadow, window, per_pixel;
+  std::vector<double> ours, bare, ours_cpu;
   std::vector<float> depth;
   Frame f;
   const int warmup = 3;
@@ -97,22 +125,11 @@ Timing time_strategy(const SceneSpec& spec, const NoiseConfig& noise, CastStrate
       if (i >= warmup) ours.push_back(ms), bare.push_back(bare_ms), ours_cpu.push_back(cpu_ms);
     }
   }
-  SceneSpec with_noise = spec;
-  with_noise.noise = noise;
-  SequenceRenderer noisy_renderer(with_noise, RenderOptions{threads, strategy});
-  for (int i = 0; i < warmup + frames; ++i) {
-    Stopwatch sw;
-    CpuStopwatch cpu;
-    noisy_renderer.render(i % spec.frames, f);
-    const double ms = sw.millis(), cpu_ms = cpu.millis();
-    if (i < warmup) continue;
-    noisy.push_back(ms), noisy_cpu.push_back(cpu_ms);
-    const NoiseStageTimes& st = noisy_renderer.noise().last_stage_times();
-    lateral.push_back(st.lateral), shadow.push_back(st.shadow);
-    window.push_back(st.window), per_pixel.push_back(st.per_pixel);
-  }
-  Timing t{median(ours), median(bare), median(noisy), median(ours_cpu), median(noisy_cpu), {}};
-  t.stages = {median(lateral), median(shadow), median(window), median(per_pixel)};
+  const NoisyTiming noisy = time_noisy(spec, noise, strategy, threads, frames, warmup);
+  const NoisyTiming fast =
+      time_noisy(spec, *NoiseConfig::preset("kinect-fast"), strategy, threads, frames, warmup);
+  Timing t{median(ours), median(bare), noisy.ms, median(ours_cpu), noisy.cpu_ms, noisy.stages,
+           fast.ms};
   return t;
 }
 
@@ -123,8 +140,9 @@ nlohmann::json bench_render(const BenchOptions& o) {
   std::vector<std::string> sensors = o.sensor.empty()
                                          ? std::vector<std::string>{"kinect-vga", "kinect-qvga"}
                                          : std::vector<std::string>{o.sensor};
-  std::printf("%-12s %-10s %9s %9s %11s %11s %7s %9s %8s %10s\n", "sensor", "strategy", "ms/frame",
-              "fps", "embree ms", "embree fps", "ratio", "fps_noise", "cpu ms", "cpu noise");
+  std::printf("%-12s %-10s %9s %9s %11s %11s %7s %9s %8s %10s %9s\n", "sensor", "strategy",
+              "ms/frame", "fps", "embree ms", "embree fps", "ratio", "fps_noise", "cpu ms",
+              "cpu noise", "fps_fast");
   for (const std::string& name : sensors) {
     SceneOptions scene_opts = o.scene;
     scene_opts.sensor = name;
@@ -136,9 +154,10 @@ nlohmann::json bench_render(const BenchOptions& o) {
     for (CastStrategy s : {CastStrategy::kInstanced, CastStrategy::kFlattened}) {
       const Timing t = time_strategy(spec, noise, s, o.threads, o.frames);
       const double fps = 1000.0 / t.ms, efps = 1000.0 / t.embree_ms, nfps = 1000.0 / t.noise_ms;
-      std::printf("%-12s %-10s %9.2f %9.1f %11.2f %11.1f %7.2f %9.1f %8.2f %10.2f\n", name.c_str(),
-                  cast_strategy_name(s), t.ms, fps, t.embree_ms, efps, fps / efps, nfps, t.cpu_ms,
-                  t.cpu_noise_ms);
+      const double ffps = 1000.0 / t.fast_noise_ms;
+      std::printf("%-12s %-10s %9.2f %9.1f %11.2f %11.1f %7.2f %9.1f %8.2f %10.2f %9.1f\n",
+                  name.c_str(), cast_strategy_name(s), t.ms, fps, t.embree_ms, efps, fps / efps,
+                  nfps, t.cpu_ms, t.cpu_noise_ms, ffps);
       const nlohmann::json stages = {{"lateral", t.stages.lateral},
                                      {"shadow", t.stages.shadow},
                                      {"window", t.stages.window},
@@ -150,6 +169,7 @@ nlohmann::json bench_render(const BenchOptions& o) {
                                                   {"ratio", fps / efps},
                                                   {"fps_noise", nfps},
                                                   {"ms_per_frame_noise", t.noise_ms},
+                                                  {"fps_noise_fast", ffps},
                                                   {"cpu_ms_per_frame", t.cpu_ms},
                                                   {"cpu_ms_per_frame_noise", t.cpu_noise_ms},
                                                   {"noise_stages_ms", stages}};
@@ -161,6 +181,7 @@ nlohmann::json bench_render(const BenchOptions& o) {
         per["ratio"] = fps / efps;
         per["fps_noise"] = nfps;
         per["ms_per_frame_noise"] = t.noise_ms;
+        per["fps_noise_fast"] = ffps;
         per["cpu_ms_per_frame"] = t.cpu_ms;
         per["cpu_ms_per_frame_noise"] = t.cpu_noise_ms;
         per["noise_stages_ms"] = stages;

@@ -2,6 +2,7 @@
 
 #include "harness/command.hpp"
 #include "render/scene/default_scene.hpp"
+#include "render/scene/noise_loader.hpp"
 
 #ifndef KINSIM_SOURCE_DIR
 #define KINSIM_SOURCE_DIR "."
@@ -14,7 +15,10 @@ void SceneOptions::add_overrides(CLI::App* cmd) {
                   "Sensor preset: kinect-vga (640x480) or kinect-qvga (320x240)");
   cmd->add_option("--frames", frames, "Number of frames (overrides the scene's)");
   cmd->add_option("--seed", seed, "Random seed (overrides the scene's)");
-  cmd->add_option("--noise", noise, "Noise model: none or kinect (overrides the scene's)");
+  cmd->add_option("--noise", noise,
+                  "Noise model: none, kinect or kinect-fast (overrides the scene's)");
+  cmd->add_option("--noise-profile", noise_profile,
+                  "Noise profile (YAML, as `kinsim noise fit` writes it; overrides the scene's)");
 }
 
 SceneSpec SceneOptions::load() const {
@@ -38,8 +42,15 @@ SceneSpec SceneOptions::load() const {
   }
   if (!noise.empty()) {
     const auto preset = NoiseConfig::preset(noise);
-    if (!preset) throw UsageError("--noise: unknown noise model '" + noise + "'");
+    if (!preset)
+      throw UsageError("--noise: unknown noise model '" + noise +
+                       "' (expected none, kinect or kinect-fast)");
     spec.noise = *preset;
+  }
+  if (!noise_profile.empty()) {
+    if (!noise.empty()) throw UsageError("--noise and --noise-profile exclude each other");
+    spec.noise = load_noise_profile(noise_profile);
+    spec.noise.profile = noise_profile;
   }
   return spec;
 }

@@ -16,8 +16,10 @@ struct SceneOptions {
   std::optional<int> frames;
   std::optional<long long> seed;
   std::string noise;
+  std::string noise_profile;
 
-  /// Adds --sensor, --frames, --seed, --noise to `cmd` (the positional SCENE separately).
+  /// Adds --sensor, --frames, --seed, --noise, --noise-profile to `cmd` (the positional SCENE
+  /// separately).
   void add_overrides(CLI::App* cmd);
   /// Loads the scene and applies the overrides; throws SceneError / UsageError.
   SceneSpec load() const;

@@ -229,6 +229,9 @@ void Caster::update(double t) {
 void* Caster::embree_scene() const {
   return impl_->top;
 }
+const World& Caster::world() const {
+  return impl_->world;
+}
 int Caster::threads() const {
   return resolve_threads(impl_->options.threads);
 }

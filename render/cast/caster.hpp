@@ -76,6 +76,8 @@ class Caster {
   /// The committed Embree scene (an RTCScene), for benchmarks that trace it directly.
   void* embree_scene() const;
   int threads() const;
+  /// The world it casts.
+  const World& world() const;
 
  private:
   struct Impl;

@@ -85,6 +85,7 @@ struct Worker {
   std::string frame_bytes;
   NoiseModel none{*NoiseConfig::preset("none")};
   NoiseModel kinect{*NoiseConfig::preset("kinect")};
+  NoiseModel kinect_fast{*NoiseConfig::preset("kinect-fast")};
 };
 
 struct SampleFiles {
@@ -147,7 +148,9 @@ std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, cons
   const Eigen::Isometry3d camera =
       w.stage->camera(s.azimuth_deg, s.distance, spec.views.sensor_height);
   const std::uint64_t seed = sample_seed(spec.seed, s.key);
-  const NoiseModel* noise = inst.noise == "kinect" ? &w.kinect : &w.none;
+  const NoiseModel* noise = inst.noise == "kinect"        ? &w.kinect
+                            : inst.noise == "kinect-fast" ? &w.kinect_fast
+                                                          : &w.none;
   w.stage->render(sensor, camera, noise, seed, w.frame);
   const Frame& f = w.frame;
 
@@ -245,7 +248,8 @@ std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan
                 {"sensor_height", spec.views.sensor_height},
                 {"floor", spec.floor}};
   d["noise"] = {{"none", noise_config_json(*NoiseConfig::preset("none"))},
-                {"kinect", noise_config_json(*NoiseConfig::preset("kinect"))}};
+                {"kinect", noise_config_json(*NoiseConfig::preset("kinect"))},
+                {"kinect-fast", noise_config_json(*NoiseConfig::preset("kinect-fast"))}};
   json classes = json::array();
   for (std::size_t c = 0; c < plan.classes.size(); ++c)
     classes.push_back({{"id", c + 1}, {"name", plan.classes[c]}});

@@ -30,7 +30,7 @@ struct ModelEntry {
   std::string class_name;                     ///< default: the generator's name
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   std::string split;           ///< free label recorded with every sample ("train", "test", ...)
-  std::string noise = "none";  ///< "none" or "kinect"
+  std::string noise = "none";  ///< "none", "kinect" or "kinect-fast"
   bool room = false;           ///< seen inside the spec's `room:` (walls, other furniture)
   int line = 0;
 };

@@ -15,6 +15,8 @@ enum class NoiseStream : std::uint8_t {
   kLateral = 1,
   kAxial = 2,
   kGrazing = 3,
+  kInfrared = 4,    ///< the IR camera's sensor noise (`kinect`)
+  kCorrelated = 5,  ///< the deviates a window averages (`kinect-fast`)
 };  // below CounterRng::kStreams
 
 /// SplitMix64's output mix (Steele, Lea & Flood 2014, "Fast splittable pseudorandom number
@@ -51,7 +53,7 @@ class CounterRng {
   }
 
  private:
-  static constexpr std::uint64_t kStreams = 4;
+  static constexpr std::uint64_t kStreams = 6;
   std::uint64_t stream_key_[kStreams];
 };
 

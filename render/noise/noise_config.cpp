@@ -12,6 +12,14 @@ std::optional<NoiseConfig> NoiseConfig::preset(std::string_view name) {
     c.model = Model::kKinect;
     return c;
   }
+  if (name == "kinect-fast") {
+    NoiseConfig c;
+    c.model = Model::kKinectFast;
+    // Tuned to the same real-frame statistics as `kinect` (docs/noise-model.md): the 9 px
+    // window of the Kinect's matcher, Nguyen's sigma scaled to the window-averaged error.
+    c.axial.correlation_px = 9;
+    return c;
+  }
   return std::nullopt;
 }
 
@@ -20,6 +28,29 @@ std::string NoiseConfig::validate() const {
   auto finite = [](double v) { return std::isfinite(v); };
   if (matching_width < 1)
     why << "matching_width must be >= 1, got " << matching_width;
+  else if (model == Model::kKinect && matching_width < 2 * matcher.window_px)
+    why << "matching_width must be at least twice matcher.window_px (" << matcher.window_px
+        << "), got " << matching_width;
+  else if (matcher.window_px < 3 || matcher.window_px % 2 == 0 || matcher.window_px > 31)
+    why << "matcher.window_px must be odd, 3..31, got " << matcher.window_px;
+  else if (!(matcher.reference_depth > 0) || !finite(matcher.reference_depth))
+    why << "matcher.reference_depth must be > 0, got " << matcher.reference_depth;
+  else if (matcher.search_margin_px < 2 || matcher.search_margin_px > 16)
+    why << "matcher.search_margin_px must be in 2..16, got " << matcher.search_margin_px;
+  else if (!(pattern.dot_density > 0 && pattern.dot_density <= 1))
+    why << "pattern.dot_density must be in (0, 1], got " << pattern.dot_density;
+  else if (!(pattern.dot_sigma_px > 0) || !finite(pattern.dot_sigma_px))
+    why << "pattern.dot_sigma_px must be > 0, got " << pattern.dot_sigma_px;
+  else if (!(ir.ambient >= 0 && ir.read_noise >= 0 && ir.shot_noise >= 0 &&
+             ir.blur_sigma_px >= 0) ||
+           !finite(ir.ambient + ir.read_noise + ir.shot_noise + ir.blur_sigma_px))
+    why << "ir values must be finite and >= 0";
+  else if (!(distortion.amplitude_px >= 0) || !finite(distortion.amplitude_px))
+    why << "distortion.amplitude_px must be >= 0, got " << distortion.amplitude_px;
+  else if (!(distortion.scale_px >= 1) || !finite(distortion.scale_px))
+    why << "distortion.scale_px must be >= 1, got " << distortion.scale_px;
+  else if (axial.correlation_px < 1 || axial.correlation_px % 2 == 0)
+    why << "axial.correlation_px must be odd and >= 1, got " << axial.correlation_px;
   else if (!(lateral.sigma_px >= 0) || !finite(lateral.sigma_px))
     why << "lateral.sigma_px must be >= 0, got " << lateral.sigma_px;
   else if (!(axial.base >= 0) || !(axial.quadratic >= 0) || !(axial.angular >= 0) ||
@@ -48,6 +79,8 @@ const char* noise_model_name(NoiseConfig::Model model) {
       return "none";
     case NoiseConfig::Model::kKinect:
       return "kinect";
+    case NoiseConfig::Model::kKinectFast:
+      return "kinect-fast";
   }
   return "none";
 }

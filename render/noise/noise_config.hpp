@@ -1,8 +1,10 @@
 #pragma once
 /// Which sensor noise model a scene asks for, and each stage's parameters. `none` gives the
-/// ideal ray-cast sensor; `kinect` the structured-light Kinect v1 (docs/noise-model.md).
-/// Every default names its source.
+/// ideal ray-cast sensor; `kinect` the structured-light Kinect v1 simulated from its physics
+/// (dot pattern, IR image, window matching); `kinect-fast` per-pixel stages with a correlated
+/// error field in its place (docs/noise-model.md). Every default names its source.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,6 +42,62 @@ struct AxialNoiseConfig {
   double quadratic = 0.0019;  ///< m per m^2
   double z_offset = 0.4;      ///< m
   double angular = 0.0001;    ///< m * sqrt(m)
+  /// Width (matching pixels) of the box window the per-pixel deviates are averaged over, as a
+  /// window matcher averages its error over the window it correlates; 1 keeps them white. The
+  /// averaged field is rescaled to unit variance, so sigma_z keeps its meaning.
+  int correlation_px = 1;
+};
+
+/// The projector's dot pattern (`kinect`): a fixed pseudo-random field of laser dots in 3x3
+/// tiles, each with a brighter registration dot at its centre (Freedman et al., US 2010/0118123;
+/// the tiled layout as imaged by Konolige & Mihelich, ROS kinect_calibration). Positions are in
+/// projector pixels, which match the 640 px IR camera's.
+struct SpecklePatternConfig {
+  /// The device: its pattern and its disparity distortion. Frames of one device share it.
+  std::uint64_t device_seed = 1;
+  double dot_density = 0.12;       ///< dots per projector pixel (~37k dots over 640x480)
+  double dot_sigma_px = 0.65;      ///< Gaussian radius of one imaged dot
+  double registration_gain = 3.0;  ///< brightness of the tiles' centre dots over the others
+};
+
+/// The IR image the camera sees, in units of the irradiance a white surface facing the
+/// projector at 1 m receives from a dot's peak. A surface's signal is
+/// reflectance * cos(incidence at the projector) / distance^2 (Lambertian), plus ambient IR;
+/// sensor noise has variance read_noise^2 + shot_noise^2 * signal (photon shot noise).
+struct IrImageConfig {
+  double ambient = 0.02;       ///< ambient IR reflected by a white surface, indoors
+  double read_noise = 0.004;   ///< electronic noise floor
+  double shot_noise = 0.06;    ///< shot-noise gain
+  double blur_sigma_px = 0.5;  ///< the IR camera's optics and binning, Gaussian, px
+};
+// Where a scene gives an object no `ir_reflectance`, a surface reflects its colour's luma
+// (Rec. 601 on the 8-bit values): black surfaces return nothing, as on a Kinect.
+
+/// Window correlation against the reference pattern recorded at reference_depth (Khoshelham &
+/// Elberink 2012): zero-mean normalized cross-correlation over a window_px square, integer
+/// search, then a parabola through the peak refined to 1/quantization.steps_per_px px.
+struct MatcherConfig {
+  int window_px = 9;             ///< 9x9 (ROS kinect_calibration technical notes)
+  double reference_depth = 1.0;  ///< m, the depth of the factory reference plane
+  /// Integer disparities searched beyond those present in each pixel's window (the sensor
+  /// searches its whole range; a match farther than this from every surface in the window
+  /// does not happen on a pseudo-random pattern, so it is not searched for).
+  int search_margin_px = 3;
+  double min_score = 0.55;  ///< correlation a match needs (peak score test)
+  /// The best correlation away from the peak (> 1 px off) must stay below uniqueness x peak.
+  double uniqueness = 0.97;
+  /// Minimum contrast of the window: its intensity standard deviation in signal units.
+  double min_contrast = 0.01;
+};
+
+/// A device's low-frequency disparity error: the reference pattern was recorded through optics
+/// that no longer match the live image exactly (Smisek et al. 2011; Herrera et al. 2012's
+/// disparity distortion D(u, v); Teichman et al. 2013, CLAMS). A smooth seeded field of RMS
+/// amplitude_px (disparity px) and correlation length scale_px (matching px).
+struct DisparityDistortionConfig {
+  bool enabled = true;
+  double amplitude_px = 0.05;
+  double scale_px = 48.0;
 };
 
 /// Disparity quantization: d = f * b / z rounded to 1 / steps_per_px px (Khoshelham &
@@ -72,7 +130,7 @@ struct DropoutConfig {
 };
 
 struct NoiseConfig {
-  enum class Model { kNone, kKinect };
+  enum class Model { kNone, kKinect, kKinectFast };
   Model model = Model::kNone;
   /// Width of the image the sensor matches its dot pattern on. A Kinect v1 computes disparity
   /// on its 640 px IR image and downsamples depth for QVGA, so a stream w px wide has
@@ -83,8 +141,16 @@ struct NoiseConfig {
   AxialNoiseConfig axial;
   DisparityQuantizationConfig quantization;
   DropoutConfig dropout;
+  // `kinect` only:
+  SpecklePatternConfig pattern;
+  IrImageConfig ir;
+  MatcherConfig matcher;
+  // both Kinect models:
+  DisparityDistortionConfig distortion;
+  /// The profile file the parameters came from (`kinsim noise fit`), empty for a preset.
+  std::string profile;
 
-  /// "none" or "kinect" (every stage on, documented defaults); nullopt for an unknown name.
+  /// "none", "kinect" or "kinect-fast" (documented defaults); nullopt for an unknown name.
   static std::optional<NoiseConfig> preset(std::string_view name);
   bool enabled() const { return model != Model::kNone; }
   /// Empty when the parameters are usable, else the reason they are not.

@@ -1,13 +1,18 @@
 #pragma once
-/// The sensor noise model: stages applied in order to a clean ray-cast frame.
+/// The sensor noise model applied to a clean ray-cast frame. `kinect` runs the structured-light
+/// sensor (structured_light.hpp); `kinect-fast` runs per-pixel stages in order:
+///   0. DisparityDistortion the device's smooth disparity error field
 ///   1. LateralJitter      where each pixel samples the scene (sub-pixel Gaussian)
 ///   2. ProjectorShadow    only what the projector also sees returns depth
-///   3. AxialNoise         Gaussian along the ray, sigma(z, theta)
+///   3. AxialNoise         Gaussian along the ray, sigma(z, theta), its deviates averaged
+///                         over the matcher's window (axial.correlation_px)
 ///   4. DisparityQuantizer 1/8 px disparity levels, whole millimetres
 ///   5. Dropouts           range, grazing incidence, correlation window across jumps
 /// then points are recomputed from the final depth on each pixel's own ray.
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "render/cast/caster.hpp"
 #include "render/frame/frame.hpp"
@@ -18,6 +23,7 @@
 #include "render/noise/noise_config.hpp"
 #include "render/noise/noise_geometry.hpp"
 #include "render/noise/projector_shadow.hpp"
+#include "render/noise/structured_light.hpp"
 
 namespace kinsim {
 
@@ -40,12 +46,17 @@ class NoiseModel {
   void apply(Frame& frame, const Caster& caster, std::uint64_t seed) const;
 
   const NoiseConfig& config() const { return config_; }
+  /// The structured-light sensor of `kinect` (its last IR image and disparity); null otherwise.
+  const StructuredLight* structured_light() const { return structured_.get(); }
   /// Where the last apply() spent its time.
   const NoiseStageTimes& last_stage_times() const { return times_; }
 
  private:
   void per_pixel_stages(Frame& frame, const MatchingScale& matching, const CounterRng& rng,
                         int threads) const;
+  void distort(Frame& frame, const MatchingScale& matching) const;
+  void correlate_axial_deviates(const Frame& frame, const MatchingScale& matching,
+                                const CounterRng& rng, int threads) const;
 
   NoiseConfig config_;
   LateralJitter lateral_;
@@ -55,6 +66,9 @@ class NoiseModel {
   Dropouts dropouts_;
   mutable RayTable rays_;
   mutable DisparityQuantizer::Levels levels_;
+  std::unique_ptr<StructuredLight> structured_;
+  mutable std::unique_ptr<DisparityDistortion> distortion_;  ///< kinect-fast, per geometry
+  mutable std::vector<float> correlated_;                    ///< averaged axial deviates
   mutable NoiseStageTimes times_;
 };
 

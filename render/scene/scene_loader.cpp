@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "render/scene/noise_loader.hpp"
 #include "render/scene/scene_spec.hpp"
 #include "render/scene/yaml_reader.hpp"
 
@@ -145,97 +146,7 @@ class SceneParser {
     return s;
   }
 
-  /// `noise: none | kinect`, or a mapping with the model and per-stage overrides.
-  NoiseConfig noise(const YAML::Node& node) {
-    if (!node.IsMap()) {
-      const std::string model = in_.string(node, "noise");
-      const auto preset = NoiseConfig::preset(model);
-      if (!preset) in_.fail(node, "unknown noise model '" + model + "' (expected none or kinect)");
-      return *preset;
-    }
-    in_.check_keys(
-        node, "noise",
-        {"model", "matching_width", "shadow", "lateral", "axial", "quantization", "dropout"});
-    if (!node["model"]) in_.fail(node, "noise needs a model (none or kinect)");
-    NoiseConfig c = noise(node["model"]);
-    auto number = [&](const YAML::Node& stage, const std::string& what, const char* key, double& v,
-                      double lo, double hi) {
-      if (!stage[key]) return;
-      const std::string name = what + "." + key;
-      v = in_.number(stage[key], name);
-      if (!(v >= lo && v <= hi))
-        in_.fail(stage[key], name + " must be in [" + format_number(lo) + ", " + format_number(hi) +
-                                 "], got " + stage[key].Scalar());
-    };
-    auto positive = [&](const YAML::Node& stage, const std::string& what, const char* key,
-                        double& v) {
-      if (stage[key]) v = in_.positive(stage[key], what + "." + key);
-    };
-    auto enabled = [&](const YAML::Node& stage, const std::string& what, bool& v) {
-      if (stage["enabled"]) v = in_.boolean(stage["enabled"], what + ".enabled");
-    };
-    if (node["matching_width"]) {
-      const long long w = in_.integer(node["matching_width"], "noise.matching_width");
-      if (w < 1 || w > 16384)
-        in_.fail(node["matching_width"], "noise.matching_width must be in 1..16384");
-      c.matching_width = int(w);
-    }
-    constexpr double kBig = 1e9;
-    if (const YAML::Node n = node["shadow"]) {
-      in_.check_keys(n, "noise.shadow", {"enabled"});
-      enabled(n, "noise.shadow", c.shadow.enabled);
-    }
-    if (const YAML::Node n = node["lateral"]) {
-      in_.check_keys(n, "noise.lateral", {"enabled", "sigma_px", "method"});
-      enabled(n, "noise.lateral", c.lateral.enabled);
-      number(n, "noise.lateral", "sigma_px", c.lateral.sigma_px, 0, 100);
-      if (n["method"]) {
-        const std::string m = in_.string(n["method"], "noise.lateral.method");
-        if (m == "resample")
-          c.lateral.method = LateralJitterConfig::Method::kResample;
-        else if (m == "recast")
-          c.lateral.method = LateralJitterConfig::Method::kRecast;
-        else
-          in_.fail(n["method"],
-                   "unknown noise.lateral.method '" + m + "' (expected resample or recast)");
-      }
-    }
-    if (const YAML::Node n = node["axial"]) {
-      in_.check_keys(n, "noise.axial", {"enabled", "base", "quadratic", "z_offset", "angular"});
-      enabled(n, "noise.axial", c.axial.enabled);
-      number(n, "noise.axial", "base", c.axial.base, 0, kBig);
-      number(n, "noise.axial", "quadratic", c.axial.quadratic, 0, kBig);
-      number(n, "noise.axial", "z_offset", c.axial.z_offset, -kBig, kBig);
-      number(n, "noise.axial", "angular", c.axial.angular, 0, kBig);
-    }
-    if (const YAML::Node n = node["quantization"]) {
-      in_.check_keys(n, "noise.quantization", {"enabled", "steps_per_px", "depth_unit"});
-      enabled(n, "noise.quantization", c.quantization.enabled);
-      positive(n, "noise.quantization", "steps_per_px", c.quantization.steps_per_px);
-      number(n, "noise.quantization", "depth_unit", c.quantization.depth_unit, 0, 1);
-    }
-    if (const YAML::Node n = node["dropout"]) {
-      in_.check_keys(n, "noise.dropout",
-                     {"enabled", "range", "grazing_deg", "grazing_ramp_deg", "window_px",
-                      "min_consistent", "jump_px"});
-      enabled(n, "noise.dropout", c.dropout.enabled);
-      if (n["range"]) c.dropout.range = in_.boolean(n["range"], "noise.dropout.range");
-      number(n, "noise.dropout", "grazing_deg", c.dropout.grazing_deg, 1e-9, 90);
-      number(n, "noise.dropout", "grazing_ramp_deg", c.dropout.grazing_ramp_deg, 0, 89);
-      if (n["window_px"]) {
-        const long long w = in_.integer(n["window_px"], "noise.dropout.window_px");
-        if (w < 1 || w > 63 || w % 2 == 0)
-          in_.fail(n["window_px"],
-                   "noise.dropout.window_px must be odd, 1..63, got " + n["window_px"].Scalar());
-        c.dropout.window_px = int(w);
-      }
-      number(n, "noise.dropout", "min_consistent", c.dropout.min_consistent, 0, 1);
-      positive(n, "noise.dropout", "jump_px", c.dropout.jump_px);
-    }
-    const std::string why = c.validate();
-    if (!why.empty()) in_.fail(node, "noise: " + why);
-    return c;
-  }
+  NoiseConfig noise(const YAML::Node& node) { return parse_noise(node, in_, base_dir_); }
 
   static std::string format_number(double v) {
     std::ostringstream s;
@@ -360,7 +271,8 @@ class SceneParser {
   ObjectSpec object(const YAML::Node& node, std::size_t index) {
     const std::string fallback = "objects[" + std::to_string(index) + "]";
     in_.check_keys(node, fallback,
-                   {"name", "class", "shape", "mesh", "scale", "color", "pose", "trajectory"});
+                   {"name", "class", "shape", "mesh", "scale", "color", "ir_reflectance", "pose",
+                    "trajectory"});
     ObjectSpec o;
     o.line = node.Mark().line + 1;
     o.name = node["name"] ? in_.string(node["name"], fallback + ".name") : fallback;
@@ -394,6 +306,13 @@ class SceneParser {
       o.color = Rgb8{static_cast<std::uint8_t>(std::lround(c.x())),
                      static_cast<std::uint8_t>(std::lround(c.y())),
                      static_cast<std::uint8_t>(std::lround(c.z()))};
+    }
+    if (node["ir_reflectance"]) {
+      const double r = in_.number(node["ir_reflectance"], what + ".ir_reflectance");
+      if (!(r >= 0 && r <= 1))
+        in_.fail(node["ir_reflectance"], what + ".ir_reflectance must be in [0, 1], got " +
+                                             node["ir_reflectance"].Scalar());
+      o.ir_reflectance = r;
     }
     Keyframe base;
     if (node["pose"]) base = pose(node["pose"], what + ".pose", false, false, base);

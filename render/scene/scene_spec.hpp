@@ -41,7 +41,9 @@ struct ObjectSpec {
   std::optional<std::filesystem::path> mesh;  ///< resolved against the scene file's folder
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   std::optional<Rgb8> color;  ///< overrides the mesh's own colours
-  Trajectory trajectory;      ///< the pose, keyframed or fixed
+  /// IR reflectance in [0, 1] for the structured-light sensor; unset: the colour's luma.
+  std::optional<double> ir_reflectance;
+  Trajectory trajectory;  ///< the pose, keyframed or fixed
   int line = 0;               ///< where the object starts in the file
 };
 

@@ -66,6 +66,7 @@ World World::build(const SceneSpec& spec, std::vector<std::string>* warnings) {
     obj.class_name = o.class_name;
     obj.scale = o.scale;
     obj.color = o.color;
+    obj.ir_reflectance = o.ir_reflectance;
     obj.trajectory = o.trajectory;
     if (o.shape) {
       obj.model = std::make_shared<const Model>(primitive_model(*o.shape));

@@ -21,6 +21,7 @@ struct WorldObject {
   std::shared_ptr<const Model> model;
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   std::optional<Rgb8> color;
+  std::optional<double> ir_reflectance;  ///< unset: the surface colour's luma
   Trajectory trajectory;
 
   Eigen::Isometry3d pose_at(double t) const { return trajectory.at(t); }

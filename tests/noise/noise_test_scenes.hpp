@@ -55,7 +55,17 @@ inline Frame render(const std::string& yaml, const NoiseConfig& noise, int index
   return r.render(index);
 }
 
+/// The per-pixel stages with white axial noise and no device distortion: each stage's
+/// closed-form expectation holds alone.
 inline NoiseConfig kinect() {
+  NoiseConfig c = *NoiseConfig::preset("kinect-fast");
+  c.axial.correlation_px = 1;
+  c.distortion.enabled = false;
+  return c;
+}
+
+/// The structured-light sensor, `noise: kinect`.
+inline NoiseConfig structured_light() {
   return *NoiseConfig::preset("kinect");
 }
 

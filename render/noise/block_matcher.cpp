@@ -1,0 +1,215 @@
+#include "render/noise/block_matcher.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/parallel.hpp"
+#include "render/noise/ir_image.hpp"
+
+namespace kinsim {
+
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr int kTileRows = 16, kTileColumns = 64;
+
+/// Mean and inverse standard deviation of every (2h+1)^2 window of a width x height image
+/// whose windows lie inside it; 0 inverse deviation where the window's deviation is below
+/// min_sd (no texture to match) or leaves the image.
+void window_moments(const std::vector<float>& image, int width, int height, int h, double min_sd,
+                    int threads, std::vector<float>& mean, std::vector<float>& inv_sd) {
+  const auto W = std::size_t(width);
+  mean.assign(image.size(), 0.f);
+  inv_sd.assign(image.size(), 0.f);
+  const float inv_n = 1.f / float((2 * h + 1) * (2 * h + 1));
+  const float min_var = float(min_sd * min_sd);
+  parallel_for(std::size_t(std::max(0, height - 2 * h)), threads, [&](std::size_t k) {
+    const std::size_t v = k + std::size_t(h);
+    thread_local std::vector<float> s1, s2;
+    s1.assign(W, 0.f), s2.assign(W, 0.f);
+    for (int j = -h; j <= h; ++j) {
+      const float* row = image.data() + (v + std::size_t(j)) * W;
+      for (std::size_t u = 0; u < W; ++u) s1[u] += row[u], s2[u] += row[u] * row[u];
+    }
+    for (int u = h; u < width - h; ++u) {
+      float a = 0.f, b = 0.f;
+      for (int j = -h; j <= h; ++j) a += s1[std::size_t(u + j)], b += s2[std::size_t(u + j)];
+      const float m = a * inv_n, var = b * inv_n - m * m;
+      mean[v * W + std::size_t(u)] = m;
+      inv_sd[v * W + std::size_t(u)] = var > min_var ? 1.f / std::sqrt(var) : 0.f;
+    }
+  });
+}
+
+/// Sliding minimum and maximum over 2h+1 entries of a strided line, NaN skipped.
+void line_min_max(const float* lo_in, const float* hi_in, std::size_t stride, int count, int h,
+                  float* lo_out, float* hi_out) {
+  for (int i = 0; i < count; ++i) {
+    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+    for (int j = std::max(0, i - h); j <= std::min(count - 1, i + h); ++j) {
+      const float a = lo_in[std::size_t(j) * stride], b = hi_in[std::size_t(j) * stride];
+      if (a < lo) lo = a;
+      if (b > hi) hi = b;
+    }
+    lo_out[std::size_t(i) * stride] = lo;
+    hi_out[std::size_t(i) * stride] = hi;
+  }
+}
+
+}  // namespace
+
+void ReferencePattern::record(const SpecklePattern& pattern, const DisparityDistortion& distortion,
+                              double fb_, double reference_depth_, int width_, int height_,
+                              int margin_, int window, double blur_sigma_px, int threads) {
+  width = width_, height = height_, margin = margin_;
+  fb = fb_, reference_depth = reference_depth_;
+  const int S = stride();
+  image.assign(std::size_t(S) * std::size_t(height), 0.f);
+  const float shift = float(fb / reference_depth);
+  // Reference column c (image column c - margin) shows projector column c - margin - f b / z_ref,
+  // moved by the device's distortion: a match against it reads the distortion as disparity.
+  parallel_for(std::size_t(height), threads, [&](std::size_t v) {
+    for (int c = 0; c < S; ++c) {
+      const int u = c - margin;
+      image[v * std::size_t(S) + std::size_t(c)] =
+          pattern.at(float(u) - shift + distortion.at(c, int(v)), int(v));
+    }
+  });
+  gaussian_blur(image, S, height, blur_sigma_px, threads);
+  window_moments(image, S, height, window / 2, 1e-6, threads, window_mean, window_inv_sd);
+}
+
+void BlockMatcher::window_statistics(const std::vector<float>& ir, int width, int height,
+                                     int threads) const {
+  window_moments(ir, width, height, half_window(), config_.min_contrast, threads, mean_, inv_sd_);
+}
+
+void BlockMatcher::search_ranges(const std::vector<float>& true_disparity, int width, int height,
+                                 int min_shift, int max_shift, int threads,
+                                 SearchRange& range) const {
+  const auto W = std::size_t(width), N = W * std::size_t(height);
+  const int h = half_window();
+  std::vector<float> lo(N), hi(N), lo2(N), hi2(N);
+  for (std::size_t i = 0; i < N; ++i) {
+    const float d = true_disparity[i];
+    lo[i] = std::isfinite(d) ? d : std::numeric_limits<float>::infinity();
+    hi[i] = std::isfinite(d) ? d : -std::numeric_limits<float>::infinity();
+  }
+  parallel_for(std::size_t(height), threads, [&](std::size_t v) {
+    line_min_max(&lo[v * W], &hi[v * W], 1, width, h, &lo2[v * W], &hi2[v * W]);
+  });
+  parallel_for(W, threads, [&](std::size_t u) {
+    line_min_max(&lo2[u], &hi2[u], W, height, h, &lo[u], &hi[u]);
+  });
+  range.lo.assign(N, 1);
+  range.hi.assign(N, 0);
+  const int K = config_.search_margin_px;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!(lo[i] <= hi[i])) continue;
+    range.lo[i] = short(std::max(min_shift, int(std::floor(lo[i])) - K));
+    range.hi[i] = short(std::min(max_shift, int(std::ceil(hi[i])) + K));
+  }
+}
+
+void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>& true_disparity,
+                         const ReferencePattern& reference, int threads,
+                         std::vector<float>& disparity) const {
+  const int W = reference.width, H = reference.height, h = half_window();
+  const std::size_t S = std::size_t(reference.stride());
+  disparity.assign(ir.size(), kNaN);
+  if (W <= 2 * h || H <= 2 * h) return;
+  window_statistics(ir, W, H, threads);
+  search_ranges(true_disparity, W, H, -reference.margin, reference.margin, threads, range_);
+  const int tiles_x = (W - 2 * h + kTileColumns - 1) / kTileColumns;
+  const int tiles_y = (H - 2 * h + kTileRows - 1) / kTileRows;
+  const float inv_n = 1.f / float((2 * h + 1) * (2 * h + 1));
+  const float steps = float(steps_per_px_);
+  parallel_for(std::size_t(tiles_x) * std::size_t(tiles_y), threads, [&](std::size_t t) {
+    const int u0 = h + int(t % std::size_t(tiles_x)) * kTileColumns;
+    const int v0 = h + int(t / std::size_t(tiles_x)) * kTileRows;
+    const int tw = std::min(kTileColumns, W - h - u0), th = std::min(kTileRows, H - h - v0);
+    const int ew = tw + 2 * h;  // the tile with its windows' margins
+    // The shifts any pixel of the tile searches.
+    int tile_lo = reference.margin + 1, tile_hi = -reference.margin - 1;
+    for (int r = 0; r < th; ++r)
+      for (int x = 0; x < tw; ++x) {
+        const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
+        if (range_.lo[p] > range_.hi[p] || inv_sd_[p] == 0.f) continue;
+        tile_lo = std::min(tile_lo, int(range_.lo[p]));
+        tile_hi = std::max(tile_hi, int(range_.hi[p]));
+      }
+    if (tile_lo > tile_hi) return;
+    const int shifts = tile_hi - tile_lo + 1, pixels = tw * th;
+    thread_local std::vector<float> product, column, score;
+    thread_local std::vector<char> wanted;
+    product.resize(std::size_t(th + 2 * h) * std::size_t(ew));
+    column.resize(std::size_t(ew));
+    score.assign(std::size_t(shifts) * std::size_t(pixels), -2.f);
+    wanted.assign(std::size_t(shifts), 0);
+    for (int r = 0; r < th; ++r)
+      for (int x = 0; x < tw; ++x) {
+        const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
+        if (range_.lo[p] > range_.hi[p] || inv_sd_[p] == 0.f) continue;
+        for (int d = range_.lo[p]; d <= range_.hi[p]; ++d) wanted[std::size_t(d - tile_lo)] = 1;
+      }
+    // 1. Correlation of every pixel's window at every wanted shift: products of the live and
+    // the shifted reference image, summed over the window's rows, then its columns.
+    for (int d = tile_lo; d <= tile_hi; ++d) {
+      if (!wanted[std::size_t(d - tile_lo)]) continue;
+      for (int r = 0; r < th + 2 * h; ++r) {
+        const std::size_t v = std::size_t(v0 - h + r);
+        const float* live = ir.data() + v * std::size_t(W) + std::size_t(u0 - h);
+        const float* ref = reference.image.data() + v * S + std::size_t(u0 - h + d + reference.margin);
+        float* out = product.data() + std::size_t(r) * std::size_t(ew);
+        for (int c = 0; c < ew; ++c) out[c] = live[c] * ref[c];
+      }
+      float* sc = score.data() + std::size_t(d - tile_lo) * std::size_t(pixels);
+      for (int r = 0; r < th; ++r) {
+        std::fill(column.begin(), column.end(), 0.f);
+        for (int k = 0; k <= 2 * h; ++k) {
+          const float* in = product.data() + std::size_t(r + k) * std::size_t(ew);
+          for (int c = 0; c < ew; ++c) column[std::size_t(c)] += in[c];
+        }
+        const std::size_t v = std::size_t(v0 + r);
+        const float* mean = mean_.data() + v * std::size_t(W) + std::size_t(u0);
+        const float* inv_sd = inv_sd_.data() + v * std::size_t(W) + std::size_t(u0);
+        const std::size_t q0 = v * S + std::size_t(u0 + d + reference.margin);
+        const float* ref_mean = reference.window_mean.data() + q0;
+        const float* ref_inv_sd = reference.window_inv_sd.data() + q0;
+        for (int x = 0; x < tw; ++x) {
+          float s = 0.f;
+          for (int j = 0; j <= 2 * h; ++j) s += column[std::size_t(x + j)];
+          sc[r * tw + x] = (s * inv_n - mean[x] * ref_mean[x]) * inv_sd[x] * ref_inv_sd[x];
+        }
+      }
+    }
+    // 2. Each pixel's best shift, its validity, its sub-pixel refinement.
+    for (int r = 0; r < th; ++r)
+      for (int x = 0; x < tw; ++x) {
+        const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
+        const int lo = range_.lo[p], hi = range_.hi[p];
+        if (lo > hi || inv_sd_[p] == 0.f) continue;
+        auto at = [&](int d) {
+          return score[std::size_t(d - tile_lo) * std::size_t(pixels) + std::size_t(r * tw + x)];
+        };
+        int best = lo;
+        for (int d = lo + 1; d <= hi; ++d)
+          if (at(d) > at(best)) best = d;
+        const float peak = at(best);
+        // A peak at the end of the search is no peak: the true one may lie beyond.
+        if (best == lo || best == hi || peak < float(config_.min_score)) continue;
+        float second = -2.f;
+        for (int d = lo; d <= hi; ++d)
+          if (std::abs(d - best) > 1) second = std::max(second, at(d));
+        if (second >= float(config_.uniqueness) * peak) continue;
+        const float before = at(best - 1), after = at(best + 1);
+        const float curvature = before - 2.f * peak + after;
+        float offset = curvature < 0.f ? 0.5f * (before - after) / curvature : 0.f;
+        offset = std::clamp(offset, -0.5f, 0.5f);
+        disparity[p] = std::nearbyint((float(best) + offset) * steps) / steps;
+      }
+  });
+}
+
+}  // namespace kinsim

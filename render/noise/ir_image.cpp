@@ -1,0 +1,96 @@
+#include "render/noise/ir_image.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/parallel.hpp"
+
+namespace kinsim {
+
+void gaussian_blur(std::vector<float>& image, int width, int height, double sigma, int threads) {
+  if (!(sigma > 0)) return;
+  const int r = std::max(1, int(std::ceil(2.5 * sigma)));
+  std::vector<float> k(std::size_t(2 * r + 1));
+  double total = 0;
+  for (int j = -r; j <= r; ++j) total += std::exp(-j * j / (2 * sigma * sigma));
+  for (int j = -r; j <= r; ++j)
+    k[std::size_t(j + r)] = float(std::exp(-j * j / (2 * sigma * sigma)) / total);
+  std::vector<float> rows(image.size());
+  const auto W = std::size_t(width);
+  // Along rows, then along columns; each output pixel one sum in a fixed order.
+  parallel_for(std::size_t(height), threads, [&](std::size_t v) {
+    const float* in = image.data() + v * W;
+    float* out = rows.data() + v * W;
+    for (int u = 0; u < width; ++u) {
+      float s = 0.f;
+      for (int j = -r; j <= r; ++j) s += k[std::size_t(j + r)] * in[std::clamp(u + j, 0, width - 1)];
+      out[u] = s;
+    }
+  });
+  parallel_for(std::size_t(height), threads, [&](std::size_t v) {
+    float* out = image.data() + v * W;
+    for (int u = 0; u < width; ++u) out[u] = 0.f;
+    for (int j = -r; j <= r; ++j) {
+      const float* in = rows.data() + std::size_t(std::clamp(int(v) + j, 0, height - 1)) * W;
+      const float kj = k[std::size_t(j + r)];
+      for (int u = 0; u < width; ++u) out[u] += kj * in[u];
+    }
+  });
+}
+
+void IrImage::render(const Frame& frame, const std::vector<float>& reflectance,
+                     const SpecklePattern& pattern, double fb, const CounterRng& rng,
+                     int threads, std::vector<float>& image) const {
+  const int W = frame.width(), H = frame.height();
+  image.assign(frame.size(), 0.f);
+  const Eigen::Vector3f projector(float(frame.sensor.baseline), 0.f, 0.f);
+  const float ambient = float(config_.ambient);
+  // 1. The irradiance each surface point receives, as the camera's pixel centre sees it.
+  parallel_for(std::size_t(H), threads, [&](std::size_t v) {
+    for (int u = 0; u < W; ++u) {
+      const std::size_t i = v * std::size_t(W) + std::size_t(u);
+      const float rho = reflectance[i];
+      if (!std::isfinite(frame.gt_depth[i])) continue;  // nothing there to reflect
+      float signal = rho * ambient;
+      const float z = frame.depth[i];
+      if (std::isfinite(z)) {  // lit by the projector
+        const Eigen::Vector3f to_projector = projector - frame.points[i];
+        const float d2 = to_projector.squaredNorm();
+        const float cos_p = std::max(0.f, frame.normals[i].dot(to_projector)) / std::sqrt(d2);
+        const float column = float(u) - float(fb) / z;
+        signal += rho * cos_p / d2 * pattern.at(column, int(v));
+      }
+      image[i] = signal;
+    }
+  });
+  // 2. The optics blur what reaches the sensor.
+  gaussian_blur(image, W, H, config_.blur_sigma_px, threads);
+  // 3. The sensor adds read noise and photon shot noise.
+  const float read2 = float(config_.read_noise * config_.read_noise);
+  const float shot2 = float(config_.shot_noise * config_.shot_noise);
+  parallel_for(std::size_t(H), threads, [&](std::size_t v) {
+    thread_local GaussianRow normal;
+    const std::size_t row = v * std::size_t(W);
+    normal.fill(rng, row, W, NoiseStream::kInfrared, /*pairs=*/false);
+    for (int u = 0; u < W; ++u) {
+      float& px = image[row + std::size_t(u)];
+      px += std::sqrt(read2 + shot2 * std::max(px, 0.f)) * normal.x(u);
+    }
+  });
+}
+
+void ir_reflectance(const Frame& frame, const std::vector<float>& by_instance,
+                    std::vector<float>& reflectance) {
+  reflectance.resize(frame.size());
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    const std::uint16_t id = frame.instance_id[i];
+    if (id > 0 && id <= by_instance.size() && std::isfinite(by_instance[id - 1])) {
+      reflectance[i] = by_instance[id - 1];
+      continue;
+    }
+    const Rgb8& c = frame.rgb[i];
+    reflectance[i] = (0.299f * c[0] + 0.587f * c[1] + 0.114f * c[2]) / 255.f;
+  }
+}
+
+}  // namespace kinsim

@@ -1,0 +1,194 @@
+/// The structured-light sensor (`noise: kinect`) on targets with closed-form geometry: the dot
+/// pattern and the matcher recover a plane's depth within the disparity lattice, neighbouring
+/// pixels share their error over the correlation window, dark surfaces return nothing, and the
+/// shadow beside a step edge keeps its baseline width.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+
+#include "noise_test_scenes.hpp"
+
+namespace kinsim {
+namespace {
+
+using namespace test;
+
+/// The sensor without IR noise or device distortion: what is left is the matcher itself.
+NoiseConfig noiseless() {
+  NoiseConfig c = structured_light();
+  c.ir.read_noise = c.ir.shot_noise = 0;
+  c.distortion.enabled = false;
+  return c;
+}
+
+/// Level step z^2 / (8 f b) of the 640 px matching image.
+double level_step(double z) { return z * z / (8 * 580.0 * 0.075); }
+
+struct PlaneError {
+  double valid_fraction = 0, max_error = 0, mean_error = 0;
+};
+
+/// Depth error on the central half of the image (no border windows), in level steps.
+PlaneError plane_error(const Frame& f, double z) {
+  PlaneError e;
+  int n = 0, total = 0;
+  for (int v = f.height() / 4; v < 3 * f.height() / 4; ++v)
+    for (int u = f.width() / 4; u < 3 * f.width() / 4; ++u) {
+      const std::size_t i = std::size_t(v) * std::size_t(f.width()) + std::size_t(u);
+      ++total;
+      if (!valid(f.depth[i])) continue;
+      const double err = (f.depth[i] - f.gt_depth[i]) / level_step(z);
+      e.max_error = std::max(e.max_error, std::abs(err));
+      e.mean_error += err;
+      ++n;
+    }
+  e.valid_fraction = double(n) / total;
+  e.mean_error /= std::max(1, n);
+  return e;
+}
+
+TEST(StructuredLight, NoiselessPlaneIsMatchedWithinTheDisparityLattice) {
+  for (double z : {0.8, 1.5, 2.5}) {
+    SCOPED_TRACE(z);
+    const Frame f = render(scene(plane(z), "kinect-vga"), noiseless());
+    const PlaneError e = plane_error(f, z);
+    EXPECT_GT(e.valid_fraction, 0.99);
+    // One level of the 1/8 px lattice plus the 1 mm rounding, both ways.
+    EXPECT_LE(e.max_error, 1.0 + 0.0005 / level_step(z));
+    EXPECT_LT(std::abs(e.mean_error), 0.5);
+  }
+}
+
+TEST(StructuredLight, DepthLevelsKeepTheirLatticeSpacingAtBothResolutions) {
+  // A plane tilted 60 deg spans a range of depths around 1.5 m: its distinct reported depths
+  // are the 1/8 px disparity levels, z^2 / (8 f b) apart, at VGA and (matched at 640) at QVGA.
+  for (const char* sensor : {"kinect-vga", "kinect-qvga"}) {
+    SCOPED_TRACE(sensor);
+    const Frame f = render(scene(plane(1.5, 60), sensor), structured_light());
+    std::map<float, int> levels;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (valid(f.depth[i]) && std::abs(f.depth[i] - 1.5f) < 0.05f) ++levels[f.depth[i]];
+    std::vector<double> gaps;
+    float previous = -1;
+    for (const auto& [z, count] : levels) {
+      if (count < 20) continue;
+      if (previous > 0) gaps.push_back(z - previous);
+      previous = z;
+    }
+    ASSERT_GT(gaps.size(), 5u);
+    std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+    EXPECT_NEAR(gaps[gaps.size() / 2], level_step(1.5), 0.0011);  // within the 1 mm rounding
+  }
+}
+
+/// Autocorrelation along rows of the depth residual (depth minus ground truth) at `lag`.
+double row_autocorrelation(const Frame& f, int lag) {
+  std::vector<double> r(f.size(), std::nan(""));
+  double mean = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (valid(f.depth[i])) r[i] = f.depth[i] - f.gt_depth[i], mean += r[i], ++n;
+  mean /= n;
+  double c0 = 0, c = 0;
+  int n0 = 0, nc = 0;
+  for (int v = 0; v < f.height(); ++v)
+    for (int u = 0; u + lag < f.width(); ++u) {
+      const std::size_t i = std::size_t(v) * std::size_t(f.width()) + std::size_t(u);
+      if (std::isnan(r[i])) continue;
+      c0 += (r[i] - mean) * (r[i] - mean), ++n0;
+      if (!std::isnan(r[i + std::size_t(lag)])) c += (r[i] - mean) * (r[i + lag] - mean), ++nc;
+    }
+  return (c / nc) / (c0 / n0);
+}
+
+TEST(StructuredLight, NeighboursShareTheirErrorOverTheWindow) {
+  // Far enough that the IR noise, not the lattice, makes the error; no device distortion, so
+  // what correlates is the window alone: strongly at 1 px, little beyond the 9 px window.
+  NoiseConfig c = structured_light();
+  c.distortion.enabled = false;
+  const Frame f = render(scene(plane(2.5, 30), "kinect-vga"), c);
+  const double r1 = row_autocorrelation(f, 1), r16 = row_autocorrelation(f, 16);
+  EXPECT_GT(r1, 0.6);
+  EXPECT_LT(r16, 0.25);
+  // The per-pixel stages' white noise does not correlate at all.
+  const Frame white = render(scene(plane(2.5, 30), "kinect-vga"), kinect());
+  EXPECT_LT(std::abs(row_autocorrelation(white, 1)), 0.1);
+}
+
+TEST(StructuredLight, DeviceDistortionCorrelatesBeyondTheWindow) {
+  NoiseConfig c = structured_light();
+  c.distortion.amplitude_px = 0.1;
+  const Frame f = render(scene(plane(2.0), "kinect-vga"), c);
+  EXPECT_GT(row_autocorrelation(f, 32), 0.3);
+}
+
+std::string plane_with_reflectance(double z, double reflectance) {
+  return "  - {name: plane, shape: {type: plane, size: [40, 40]}, ir_reflectance: " +
+         std::to_string(reflectance) + ", pose: {position: [" + std::to_string(z) +
+         ", 0, 0], rotation_deg: [0, 90, 0]}}\n";
+}
+
+double valid_fraction(const Frame& f) {
+  int n = 0;
+  for (float z : f.depth) n += valid(z);
+  return double(n) / double(f.size());
+}
+
+TEST(StructuredLight, DarkSurfacesReturnNothing) {
+  const NoiseConfig c = structured_light();
+  EXPECT_GT(valid_fraction(render(scene(plane_with_reflectance(2.0, 1.0), "kinect-vga"), c)), 0.9);
+  EXPECT_LT(valid_fraction(render(scene(plane_with_reflectance(2.0, 0.0), "kinect-vga"), c)), 0.01);
+  // Dimmer with distance: a dark grey that returns at 1 m is lost at 4 m.
+  EXPECT_GT(valid_fraction(render(scene(plane_with_reflectance(1.0, 0.08), "kinect-vga"), c)), 0.8);
+  EXPECT_LT(valid_fraction(render(scene(plane_with_reflectance(4.0, 0.08), "kinect-vga"), c)), 0.2);
+}
+
+TEST(StructuredLight, ShadowBesideAStepEdgeKeepsItsBaselineWidth) {
+  // The box face at 1.0 m before the wall at 1.5 m: the projector cannot light a band
+  // f b (1/1.0 - 1/1.5) = 14.5 px wide left of the box. Windows that straddle an edge fail to
+  // match or take the stronger side, so the band of no return is the shadow within a pixel,
+  // measured at its median row.
+  const Frame f = render(scene(kStepEdge, "kinect-vga"), structured_light());
+  const int W = f.width();
+  std::vector<int> widths;
+  for (int v = f.height() / 2 - 60; v <= f.height() / 2 + 60; ++v) {
+    int first = 0;
+    while (first < W && !(f.gt_depth[std::size_t(v) * W + first] < 1.25f)) ++first;
+    if (first >= W) continue;
+    int dark = 0;
+    for (int u = first - 1; u >= 0 && !valid(f.depth[std::size_t(v) * W + u]); --u) ++dark;
+    // Pixels of the box itself lost at its edge count into the band as a sensor shows it.
+    for (int u = first; u < W && !valid(f.depth[std::size_t(v) * W + u]); ++u) ++dark;
+    widths.push_back(dark);
+  }
+  ASSERT_GT(widths.size(), 50u);
+  std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+  EXPECT_NEAR(widths[widths.size() / 2], 580.0 * 0.075 * (1 / 1.0 - 1 / 1.5), 1.0);
+}
+
+TEST(StructuredLight, ByteIdenticalForOneAndTwoThreads) {
+  for (const char* sensor : {"kinect-vga", "kinect-qvga"}) {
+    SCOPED_TRACE(sensor);
+    const std::string yaml = scene(kClutter, sensor);
+    const Frame one = render(yaml, structured_light(), 0, RenderOptions{1});
+    const Frame two = render(yaml, structured_light(), 0, RenderOptions{2});
+    EXPECT_TRUE(same_bytes(one.depth.data(), two.depth.data(), one.size() * sizeof(float)));
+    EXPECT_TRUE(
+        same_bytes(one.points.data(), two.points.data(), one.size() * sizeof(Eigen::Vector3f)));
+  }
+}
+
+TEST(StructuredLight, GroundTruthStaysUntouched) {
+  const std::string yaml = scene(kClutter, "kinect-vga");
+  const Frame clean = render(yaml, NoiseConfig{});
+  const Frame noisy = render(yaml, structured_light());
+  EXPECT_TRUE(same_bytes(clean.gt_depth.data(), noisy.gt_depth.data(), clean.size() * 4));
+  EXPECT_EQ(clean.instance_id, noisy.instance_id);
+  EXPECT_EQ(clean.class_id, noisy.class_id);
+}
+
+}  // namespace
+}  // namespace kinsim
