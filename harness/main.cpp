@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   add_bench_command(app);
   add_demo_command(app);
   add_validate_noise_command(app);
+  add_validate_real_command(app);
   add_normals_command(app);
   add_describe_command(app);
   add_mesh_command(app);

@@ -36,6 +36,10 @@ if(TARGET kinsim_harness_tests)
   target_sources(kinsim_harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/harness/shape_truth.cpp)
   # And the training instances' seed selection.
   target_sources(kinsim_harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/harness/shape_coverage.cpp)
+  # And validate-real's plane fit and band statistics.
+  target_sources(kinsim_harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/harness/real_frame_plane.cpp
+    ${PROJECT_SOURCE_DIR}/harness/real_validation.cpp)
+  target_link_libraries(kinsim_harness_tests PRIVATE kinsim::core)
 endif()
 kinsim_test_folder(kinsim_recognition_tests recognition kinsim::recognition
   nlohmann_json::nlohmann_json)
