@@ -66,6 +66,19 @@ core::OrganizedCloud read_real_frame(const std::string& file) {
   return core::to_organized_cloud(pcd);
 }
 
+/// The sensor kinsim renders the frame with: the VGA or QVGA preset (f = 580 px at VGA).
+SensorModel sensor_for(int width) {
+  return width == 640 ? SensorModel::kinect_vga() : SensorModel::kinect_qvga();
+}
+
+/// Points outside the range the simulated sensor reports cannot be compared: NaN.
+void clip_to_range(core::OrganizedCloud& cloud, const SensorModel& sensor) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (Eigen::Vector3f& p : cloud.points)
+    if (!(p.z() >= sensor.min_range && p.z() <= sensor.max_range))
+      p = Eigen::Vector3f(nan, nan, nan);
+}
+
 /// The camera at the world origin looking along world +x: optical (x, y, z) = world (-y, -z, x).
 const char* kCamera = "camera: {pose: {position: [0, 0, 0], look_at: [1, 0, 0]}}\n";
 
@@ -107,6 +120,7 @@ double acf_term(const std::vector<double>& a, const std::vector<double>& b) {
   double sum = 0;
   for (int lag : {1, 8, 32}) {
     if (int(a.size()) < lag || int(b.size()) < lag) return 10.0;
+    if (std::isnan(b[lag - 1])) continue;  // not measurable on the real band
     const double d = a[lag - 1] - b[lag - 1];
     sum += std::isfinite(d) ? d * d : 1.0;
   }
@@ -210,6 +224,21 @@ int min_band_points(int width) {
   return int(std::lround(2000.0 * width * width / (640.0 * 640.0)));
 }
 
+std::vector<std::uint8_t> mask_on_sensor(const std::vector<std::uint8_t>& mask, int width,
+                                         int height, const core::Intrinsics& intrinsics,
+                                         const SensorModel& sensor) {
+  std::vector<std::uint8_t> out(std::size_t(sensor.width) * sensor.height, 0);
+  for (int v = 0; v < sensor.height; ++v)
+    for (int u = 0; u < sensor.width; ++u) {
+      const Eigen::Vector3f ray = sensor.ray(float(u), float(v));
+      const long ru = std::lround(intrinsics.fx * ray.x() + intrinsics.cx);
+      const long rv = std::lround(intrinsics.fy * ray.y() + intrinsics.cy);
+      if (ru >= 0 && rv >= 0 && ru < width && rv < height)
+        out[std::size_t(v) * sensor.width + u] = mask[std::size_t(rv) * width + ru];
+    }
+  return out;
+}
+
 std::vector<float> band_residual_image(const core::OrganizedCloud& cloud,
                                        const std::vector<int>& pixels, PlaneFit* plane) {
   std::vector<float> image(cloud.size(), std::numeric_limits<float>::quiet_NaN());
@@ -265,7 +294,8 @@ std::vector<double> residual_autocorrelation(const std::vector<float>& residual,
         const float b = residual[std::size_t(v + dv) * width + u + du];
         if (std::isfinite(a) && std::isfinite(b)) acc += (a - mean) * (b - mean), ++pairs;
       }
-    if (pairs > 0) out[lag - 1] = acc / pairs / variance;
+    // Fewer pairs than a tenth of the band: the band is too fragmented at this lag.
+    if (pairs > 0 && pairs * 10 >= n) out[lag - 1] = acc / pairs / variance;
   }
   return out;
 }
@@ -330,9 +360,10 @@ FrameVerdicts frame_verdicts(const std::vector<BandComparison>& bands) {
     for (std::size_t k = 0; k < lags.size(); ++k) {
       const auto& s = b.sim.acf_rows;
       const auto& r = b.real.acf_rows;
-      const bool ok = int(s.size()) >= lags[k] && int(r.size()) >= lags[k];
-      const double d = ok ? std::abs(s[lags[k] - 1] - r[lags[k] - 1]) : INFINITY;
-      acf[k].push_back(std::isfinite(d) ? d : INFINITY);
+      const double real = int(r.size()) >= lags[k] ? r[lags[k] - 1] : NAN;
+      const double sim = int(s.size()) >= lags[k] ? s[lags[k] - 1] : NAN;
+      if (std::isnan(real)) continue;  // not measurable on the real band: nothing to match
+      acf[k].push_back(std::isfinite(sim) ? std::abs(sim - real) : INFINITY);
     }
     v.spacing_failures += !b.spacing_ok;
   }
@@ -351,7 +382,9 @@ FrameVerdicts frame_verdicts(const std::vector<BandComparison>& bands) {
 
 RealFrameTarget::RealFrameTarget(const std::string& file, const RealValidationOptions& options)
     : file_(file), options_(options) {
-  const core::OrganizedCloud cloud = read_real_frame(file);
+  core::OrganizedCloud cloud = read_real_frame(file);
+  const SensorModel sensor = sensor_for(cloud.width);
+  clip_to_range(cloud, sensor);
   plane_ = fit_dominant_plane(cloud, options.plane);
   const int need = min_plane_points(cloud.width);
   if (plane_.mask_pixels < need)
@@ -368,6 +401,7 @@ RealFrameTarget::RealFrameTarget(const std::string& file, const RealValidationOp
   renderer_ = std::make_unique<SequenceRenderer>(parse_scene(yaml, "validate-real/plane", "."),
                                                  RenderOptions{options.threads});
   renderer_->render(0, clean_);
+  sim_mask_ = mask_on_sensor(plane_.mask, cloud.width, cloud.height, cloud.intrinsics, sensor);
 }
 
 RealFrameTarget::~RealFrameTarget() = default;
@@ -376,7 +410,7 @@ RealFrameTarget::RealFrameTarget(RealFrameTarget&&) noexcept = default;
 FrameComparison RealFrameTarget::compare(const NoiseConfig& noise) const {
   Frame frame = clean_;
   if (noise.enabled()) NoiseModel(noise).apply(frame, renderer_->caster(), options_.seed);
-  const core::OrganizedCloud sim = masked_cloud(organized_cloud(frame), plane_.mask);
+  const core::OrganizedCloud sim = masked_cloud(organized_cloud(frame), sim_mask_);
   const std::vector<std::vector<int>> sim_bands = depth_bands(sim, options_.band_width);
   FrameComparison out;
   out.file = file_;
@@ -386,7 +420,8 @@ FrameComparison RealFrameTarget::compare(const NoiseConfig& noise) const {
   for (std::size_t b = 0; b < band_index_.size(); ++b) {
     const std::size_t k = std::size_t(band_index_[b]);
     BandStatistics s;
-    if (k < sim_bands.size() && int(sim_bands[k].size()) >= min_band_points(sim.width))
+    // The real band qualified; the simulated one is measured down to a quarter of that.
+    if (k < sim_bands.size() && int(sim_bands[k].size()) * 4 >= min_band_points(sim.width))
       s = measure_band(sim, sim_bands[k], plane_.plane.normal, options_);
     else if (k < sim_bands.size())
       s.count = int(sim_bands[k].size());

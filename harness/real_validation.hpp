@@ -20,6 +20,7 @@
 #include "harness/real_frame_plane.hpp"
 #include "render/frame/frame.hpp"
 #include "render/noise/noise_config.hpp"
+#include "render/sensor/sensor_model.hpp"
 
 namespace kinsim {
 class SequenceRenderer;
@@ -101,8 +102,8 @@ struct RealValidation {
 /// so a fit over noise parameters re-renders nothing.
 class RealFrameTarget {
  public:
-  /// Reads and checks the frame (organized, not all NaN, VGA or QVGA, a large plane); throws
-  /// RealFrameError naming `file` and the cause.
+  /// Reads and checks the frame (organized, not all NaN, VGA or QVGA, a large plane within
+  /// the simulated sensor's 0.5-4.5 m range); throws RealFrameError naming `file` and the cause.
   RealFrameTarget(const std::string& file, const RealValidationOptions& options);
   ~RealFrameTarget();
   RealFrameTarget(RealFrameTarget&&) noexcept;
@@ -110,6 +111,7 @@ class RealFrameTarget {
   FrameComparison compare(const NoiseConfig& noise) const;
   const FramePlane& plane() const { return plane_; }
   const Frame& clean() const { return clean_; }
+  const std::vector<std::uint8_t>& sim_mask() const { return sim_mask_; }
 
  private:
   std::string file_;
@@ -120,6 +122,7 @@ class RealFrameTarget {
   std::vector<int> band_index_;  ///< per band slot, z_lo / band_width
   std::unique_ptr<SequenceRenderer> renderer_;
   Frame clean_;
+  std::vector<std::uint8_t> sim_mask_;  ///< the real mask on the simulated sensor's pixels
 };
 
 // --- the protocol's steps, each usable alone ---
@@ -127,6 +130,14 @@ class RealFrameTarget {
 /// The points of `cloud` in the mask, NaN elsewhere.
 core::OrganizedCloud masked_cloud(const core::OrganizedCloud& cloud,
                                   const std::vector<std::uint8_t>& mask);
+
+/// The real frame's pixel mask (width x height, under the frame's own intrinsics) on the
+/// pixels of `sensor`: a sensor pixel is in it when its ray falls on a real mask pixel. The
+/// real frames' registered intrinsics (f = 525 px in PCL's OpenNI grabber) differ from the
+/// Kinect's IR camera (580 px), so the same surface lies on different pixels.
+std::vector<std::uint8_t> mask_on_sensor(const std::vector<std::uint8_t>& mask, int width,
+                                         int height, const core::Intrinsics& intrinsics,
+                                         const SensorModel& sensor);
 
 /// Pixels per depth band: entry k holds the valid pixels with floor(z / width) == k.
 std::vector<std::vector<int>> depth_bands(const core::OrganizedCloud& cloud, double band_width);
@@ -147,7 +158,8 @@ double level_spacing(const std::vector<double>& depths, int min_count, int* leve
 
 /// Autocorrelation of a residual image (NaN = off the band) at lags 1..max_lag along rows
 /// (du = 1) or columns (dv = 1): the mean over pairs of band pixels lag apart of
-/// (r_i - m)(r_j - m), divided by the variance of the band's residuals; m their mean.
+/// (r_i - m)(r_j - m), divided by the variance of the band's residuals; m their mean. NaN at
+/// a lag with fewer pairs than a tenth of the band's pixels.
 std::vector<double> residual_autocorrelation(const std::vector<float>& residual, int width,
                                              int height, bool along_rows, int max_lag);
 
@@ -175,7 +187,8 @@ RealValidation validate_real(const std::vector<std::string>& files, const NoiseC
 
 /// A scalar mismatch for fitting noise parameters, summed over bands: log(sigma ratio)^2 +
 /// the squared row and column autocorrelation differences at lags 1, 8 and 32 + log(3 cm normal
-/// angle ratio)^2. 0 for identical statistics.
+/// angle ratio)^2. 0 for identical statistics. Lags not measurable on the real band are left
+/// out; a band the simulation misses costs a fixed penalty.
 double real_frame_loss(const FrameComparison& frame);
 double real_validation_loss(const RealValidation& validation);
 
