@@ -24,6 +24,7 @@ void add_bench_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_validate_noise_command(CLI::App& app);
 void add_validate_real_command(CLI::App& app);
+void add_noise_command(CLI::App& app);
 void add_normals_command(CLI::App& app);
 void add_describe_command(CLI::App& app);
 void add_mesh_command(CLI::App& app);

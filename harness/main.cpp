@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   add_demo_command(app);
   add_validate_noise_command(app);
   add_validate_real_command(app);
+  add_noise_command(app);
   add_normals_command(app);
   add_describe_command(app);
   add_mesh_command(app);

@@ -51,8 +51,14 @@ class Target {
   Frame clean_;
 };
 
+/// The per-pixel stages `kinect-fast` is built from, each as the literature gives it: white
+/// axial noise, no device distortion. (`kinect` itself, the structured-light sensor, is
+/// measured against real frames by `kinsim validate-real`.)
 NoiseConfig kinect() {
-  return *NoiseConfig::preset("kinect");
+  NoiseConfig c = *NoiseConfig::preset("kinect-fast");
+  c.axial.correlation_px = 1;
+  c.distortion.enabled = false;
+  return c;
 }
 
 /// Only the axial stage: its sigma is measured without quantization, jitter or dropouts.

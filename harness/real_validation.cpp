@@ -42,8 +42,9 @@ int min_plane_points(int width) {
   return int(std::lround(20000.0 * width * width / (640.0 * 640.0)));
 }
 
-/// Reads the frame and checks it is an organized VGA or QVGA frame with some valid points.
-core::OrganizedCloud read_real_frame(const std::string& file) {
+/// Reads the frame and checks it is an organized VGA or QVGA frame with some valid points;
+/// `rgb` gets its packed colours (empty when the file has none).
+core::OrganizedCloud read_real_frame(const std::string& file, std::vector<std::uint32_t>& rgb) {
   core::PcdCloud pcd;
   try {
     pcd = core::read_pcd(file);
@@ -63,6 +64,7 @@ core::OrganizedCloud read_real_frame(const std::string& file) {
     throw RealFrameError(file + ": " + std::to_string(pcd.width) + " x " +
                          std::to_string(pcd.height) +
                          " is neither a 640x480 nor a 320x240 Kinect depth frame");
+  rgb = pcd.rgb;
   return core::to_organized_cloud(pcd);
 }
 
@@ -88,16 +90,35 @@ Eigen::Vector3d world_from_optical(const Eigen::Vector3d& p) {
 
 /// A 40 m x 40 m plane primitive centred at `centre` (optical frame) with the fitted normal:
 /// its local +z is turned onto the normal by pitch then yaw (R = Rz Ry).
-std::string plane_scene_yaml(int width, const PlaneFit& plane, const Eigen::Vector3d& centre) {
+std::string plane_scene_yaml(int width, const PlaneFit& plane, const Eigen::Vector3d& centre,
+                             const std::array<int, 3>& color) {
   const Eigen::Vector3d n = world_from_optical(plane.normal).normalized();
   const Eigen::Vector3d c = world_from_optical(centre);
   const double pitch = std::acos(std::clamp(n.z(), -1.0, 1.0)) * kDegPerRad;
   const double yaw = std::atan2(n.y(), n.x()) * kDegPerRad;
   return std::string("sensor: ") + (width == 640 ? "kinect-vga" : "kinect-qvga") +
          "\nnoise: none\n" + kCamera +
-         "objects:\n  - {name: plane, shape: {type: plane, size: [40, 40]}, pose: {position: [" +
+         "objects:\n  - {name: plane, shape: {type: plane, size: [40, 40]}, color: [" +
+         std::to_string(color[0]) + ", " + std::to_string(color[1]) + ", " +
+         std::to_string(color[2]) + "], pose: {position: [" +
          g9(c.x()) + ", " + g9(c.y()) + ", " + g9(c.z()) + "], rotation_deg: [0, " + g9(pitch) +
          ", " + g9(yaw) + "]}}\n";
+}
+
+/// The real plane's mean colour over its mask; the simulated plane takes it, so its IR
+/// reflectance follows the real surface's brightness (the model's default: the colour's luma).
+/// Mid grey (the primitives' default) for a frame without colours.
+std::array<int, 3> plane_color(const std::vector<std::uint32_t>& rgb,
+                               const std::vector<std::uint8_t>& mask) {
+  double sum[3] = {0, 0, 0};
+  long n = 0;
+  for (std::size_t i = 0; i < rgb.size() && i < mask.size(); ++i) {
+    if (!mask[i]) continue;
+    sum[0] += (rgb[i] >> 16) & 0xff, sum[1] += (rgb[i] >> 8) & 0xff, sum[2] += rgb[i] & 0xff;
+    ++n;
+  }
+  if (n == 0) return {180, 180, 180};
+  return {int(std::lround(sum[0] / n)), int(std::lround(sum[1] / n)), int(std::lround(sum[2] / n))};
 }
 
 /// The mask's centroid, moved onto the plane.
@@ -186,6 +207,7 @@ nlohmann::json frame_json(const FrameComparison& f) {
             {"offset_m", f.plane.offset},
             {"inliers", f.plane.inliers}}},
           {"mask_pixels", f.mask_pixels},
+          {"plane_color", f.plane_color},
           {"bands", bands},
           {"verdicts", verdicts_json(f.verdicts)},
           {"loss", num(real_frame_loss(f))}};
@@ -382,7 +404,8 @@ FrameVerdicts frame_verdicts(const std::vector<BandComparison>& bands) {
 
 RealFrameTarget::RealFrameTarget(const std::string& file, const RealValidationOptions& options)
     : file_(file), options_(options) {
-  core::OrganizedCloud cloud = read_real_frame(file);
+  std::vector<std::uint32_t> rgb;
+  core::OrganizedCloud cloud = read_real_frame(file, rgb);
   const SensorModel sensor = sensor_for(cloud.width);
   clip_to_range(cloud, sensor);
   plane_ = fit_dominant_plane(cloud, options.plane);
@@ -397,7 +420,9 @@ RealFrameTarget::RealFrameTarget(const std::string& file, const RealValidationOp
     band_index_.push_back(int(k));
     real_bands_.push_back(measure_band(real_, bands[k], plane_.plane.normal, options));
   }
-  const std::string yaml = plane_scene_yaml(cloud.width, plane_.plane, plane_centre(cloud, plane_));
+  color_ = plane_color(rgb, plane_.mask);
+  const std::string yaml =
+      plane_scene_yaml(cloud.width, plane_.plane, plane_centre(cloud, plane_), color_);
   renderer_ = std::make_unique<SequenceRenderer>(parse_scene(yaml, "validate-real/plane", "."),
                                                  RenderOptions{options.threads});
   renderer_->render(0, clean_);
@@ -417,6 +442,7 @@ FrameComparison RealFrameTarget::compare(const NoiseConfig& noise) const {
   out.width = real_.width, out.height = real_.height;
   out.plane = plane_.plane;
   out.mask_pixels = plane_.mask_pixels;
+  out.plane_color = color_;
   for (std::size_t b = 0; b < band_index_.size(); ++b) {
     const std::size_t k = std::size_t(band_index_[b]);
     BandStatistics s;

@@ -84,6 +84,7 @@ struct FrameComparison {
   int width = 0, height = 0;
   PlaneFit plane;
   int mask_pixels = 0;
+  std::array<int, 3> plane_color{0, 0, 0};  ///< the real plane's mean colour, given to the sim
   std::vector<BandComparison> bands;
   FrameVerdicts verdicts;
 };
@@ -112,6 +113,8 @@ class RealFrameTarget {
   const FramePlane& plane() const { return plane_; }
   const Frame& clean() const { return clean_; }
   const std::vector<std::uint8_t>& sim_mask() const { return sim_mask_; }
+  /// The real plane's mean colour, which the simulated plane takes.
+  const std::array<int, 3>& color() const { return color_; }
 
  private:
   std::string file_;
@@ -123,6 +126,7 @@ class RealFrameTarget {
   std::unique_ptr<SequenceRenderer> renderer_;
   Frame clean_;
   std::vector<std::uint8_t> sim_mask_;  ///< the real mask on the simulated sensor's pixels
+  std::array<int, 3> color_{180, 180, 180};
 };
 
 // --- the protocol's steps, each usable alone ---

@@ -11,6 +11,7 @@
 #include "harness/command.hpp"
 #include "harness/real_validation.hpp"
 #include "harness/real_validation_report.hpp"
+#include "render/scene/noise_loader.hpp"
 
 namespace kinsim::cli {
 
@@ -20,19 +21,25 @@ struct ValidateRealArgs {
   std::vector<std::string> frames;
   std::string out = "out/validate-real";
   std::string noise = "kinect";
+  std::string noise_profile;
   std::uint64_t seed = 1;
   int threads = 0;
 };
 
 void run_validate_real(const ValidateRealArgs& a) {
-  const std::optional<NoiseConfig> noise = NoiseConfig::preset(a.noise);
+  std::optional<NoiseConfig> noise = NoiseConfig::preset(a.noise);
   if (!noise) throw UsageError("validate-real: unknown noise preset '" + a.noise + "'");
+  std::string noise_name = a.noise;
+  if (!a.noise_profile.empty()) {
+    noise = load_noise_profile(a.noise_profile);
+    noise->profile = noise_name = a.noise_profile;
+  }
   RealValidationOptions options;
   options.seed = options.plane.seed = a.seed;
   options.threads = a.threads;
   RealValidation r;
   try {
-    r = validate_real(a.frames, *noise, a.noise, options);
+    r = validate_real(a.frames, *noise, noise_name, options);
   } catch (const RealFrameError& e) {
     throw UsageError(std::string("validate-real: ") + e.what());
   }
@@ -54,7 +61,10 @@ void add_validate_real_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "Folder for result.json, result.md and plots");
-  cmd->add_option("--noise", a->noise, "Noise preset to simulate (default kinect)");
+  cmd->add_option("--noise", a->noise, "Noise preset to simulate: kinect (default) or kinect-fast");
+  cmd->add_option("--noise-profile", a->noise_profile,
+                  "Noise profile to simulate instead (as `kinsim noise fit` writes it)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--seed", a->seed, "Seed of the plane fit and the noise");
   cmd->add_option("--threads", a->threads, "Threads (0 = all cores)");
   cmd->callback([a] { run_validate_real(*a); });

@@ -57,6 +57,24 @@ void line_min_max(const float* lo_in, const float* hi_in, std::size_t stride, in
   }
 }
 
+/// Sub-pixel position of a correlation peak from its scores one shift before and after. The
+/// correlation of a pattern of Gaussian dots with itself is a Gaussian of the shift, so a
+/// parabola through the scores' logarithms finds its peak without the pull towards whole
+/// pixels a parabola through the scores themselves has; where a neighbour's score is not
+/// positive, the plain parabola.
+float peak_offset(float before, float peak, float after) {
+  float offset = 0.f;
+  if (before > 0.f && after > 0.f) {
+    const float lb = std::log(before), lp = std::log(peak), la = std::log(after);
+    const float curvature = lb - 2.f * lp + la;
+    if (curvature < 0.f) offset = 0.5f * (lb - la) / curvature;
+  } else {
+    const float curvature = before - 2.f * peak + after;
+    if (curvature < 0.f) offset = 0.5f * (before - after) / curvature;
+  }
+  return std::clamp(offset, -0.5f, 0.5f);
+}
+
 }  // namespace
 
 void ReferencePattern::record(const SpecklePattern& pattern, const DisparityDistortion& distortion,
@@ -203,10 +221,7 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
         for (int d = lo; d <= hi; ++d)
           if (std::abs(d - best) > 1) second = std::max(second, at(d));
         if (second >= float(config_.uniqueness) * peak) continue;
-        const float before = at(best - 1), after = at(best + 1);
-        const float curvature = before - 2.f * peak + after;
-        float offset = curvature < 0.f ? 0.5f * (before - after) / curvature : 0.f;
-        offset = std::clamp(offset, -0.5f, 0.5f);
+        const float offset = peak_offset(at(best - 1), peak, at(best + 1));
         disparity[p] = std::nearbyint((float(best) + offset) * steps) / steps;
       }
   });

@@ -17,6 +17,7 @@ enum class NoiseStream : std::uint8_t {
   kGrazing = 3,
   kInfrared = 4,    ///< the IR camera's sensor noise (`kinect`)
   kCorrelated = 5,  ///< the deviates a window averages (`kinect-fast`)
+  kSpeckle = 6,     ///< laser speckle on the lit surfaces (`kinect`)
 };  // below CounterRng::kStreams
 
 /// SplitMix64's output mix (Steele, Lea & Flood 2014, "Fast splittable pseudorandom number
@@ -53,7 +54,7 @@ class CounterRng {
   }
 
  private:
-  static constexpr std::uint64_t kStreams = 6;
+  static constexpr std::uint64_t kStreams = 7;
   std::uint64_t stream_key_[kStreams];
 };
 

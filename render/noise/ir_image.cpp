@@ -63,9 +63,19 @@ void IrImage::render(const Frame& frame, const std::vector<float>& reflectance,
       image[i] = signal;
     }
   });
-  // 2. The optics blur what reaches the sensor.
+  // 2. Laser speckle modulates the light each surface point sends back.
+  const float contrast = float(config_.speckle_contrast);
+  if (contrast > 0.f)
+    parallel_for(std::size_t(H), threads, [&](std::size_t v) {
+      thread_local GaussianRow normal;
+      const std::size_t row = v * std::size_t(W);
+      normal.fill(rng, row, W, NoiseStream::kSpeckle, /*pairs=*/false);
+      for (int u = 0; u < W; ++u)
+        image[row + std::size_t(u)] *= std::max(0.f, 1.f + contrast * normal.x(u));
+    });
+  // 3. The optics blur what reaches the sensor.
   gaussian_blur(image, W, H, config_.blur_sigma_px, threads);
-  // 3. The sensor adds read noise and photon shot noise.
+  // 4. The sensor adds read noise and photon shot noise.
   const float read2 = float(config_.read_noise * config_.read_noise);
   const float shot2 = float(config_.shot_noise * config_.shot_noise);
   parallel_for(std::size_t(H), threads, [&](std::size_t v) {

@@ -41,9 +41,10 @@ std::string NoiseConfig::validate() const {
     why << "pattern.dot_density must be in (0, 1], got " << pattern.dot_density;
   else if (!(pattern.dot_sigma_px > 0) || !finite(pattern.dot_sigma_px))
     why << "pattern.dot_sigma_px must be > 0, got " << pattern.dot_sigma_px;
-  else if (!(ir.ambient >= 0 && ir.read_noise >= 0 && ir.shot_noise >= 0 &&
-             ir.blur_sigma_px >= 0) ||
-           !finite(ir.ambient + ir.read_noise + ir.shot_noise + ir.blur_sigma_px))
+  else if (!(ir.ambient >= 0 && ir.speckle_contrast >= 0 && ir.read_noise >= 0 &&
+             ir.shot_noise >= 0 && ir.blur_sigma_px >= 0) ||
+           !finite(ir.ambient + ir.speckle_contrast + ir.read_noise + ir.shot_noise +
+                   ir.blur_sigma_px))
     why << "ir values must be finite and >= 0";
   else if (!(distortion.amplitude_px >= 0) || !finite(distortion.amplitude_px))
     why << "distortion.amplitude_px must be >= 0, got " << distortion.amplitude_px;

@@ -62,12 +62,15 @@ struct SpecklePatternConfig {
 
 /// The IR image the camera sees, in units of the irradiance a white surface facing the
 /// projector at 1 m receives from a dot's peak. A surface's signal is
-/// reflectance * cos(incidence at the projector) / distance^2 (Lambertian), plus ambient IR;
-/// sensor noise has variance read_noise^2 + shot_noise^2 * signal (photon shot noise).
+/// reflectance * cos(incidence at the projector) / distance^2 (Lambertian), plus ambient IR,
+/// times laser speckle (the projector's coherent light on a rough surface: a multiplicative
+/// grain of contrast speckle_contrast, Goodman 2007, that the reference recording does not
+/// share); sensor noise has variance read_noise^2 + shot_noise^2 * signal (photon shot noise).
 struct IrImageConfig {
-  double ambient = 0.02;       ///< ambient IR reflected by a white surface, indoors
-  double read_noise = 0.004;   ///< electronic noise floor
-  double shot_noise = 0.06;    ///< shot-noise gain
+  double ambient = 0.02;          ///< ambient IR reflected by a white surface, indoors
+  double speckle_contrast = 0.3;  ///< standard deviation / mean of the speckle grain
+  double read_noise = 0.002;      ///< electronic noise floor
+  double shot_noise = 0.02;       ///< shot-noise gain
   double blur_sigma_px = 0.5;  ///< the IR camera's optics and binning, Gaussian, px
 };
 // Where a scene gives an object no `ir_reflectance`, a surface reflects its colour's luma
@@ -87,7 +90,7 @@ struct MatcherConfig {
   /// The best correlation away from the peak (> 1 px off) must stay below uniqueness x peak.
   double uniqueness = 0.97;
   /// Minimum contrast of the window: its intensity standard deviation in signal units.
-  double min_contrast = 0.01;
+  double min_contrast = 0.001;
 };
 
 /// A device's low-frequency disparity error: the reference pattern was recorded through optics
@@ -96,8 +99,8 @@ struct MatcherConfig {
 /// amplitude_px (disparity px) and correlation length scale_px (matching px).
 struct DisparityDistortionConfig {
   bool enabled = true;
-  double amplitude_px = 0.05;
-  double scale_px = 48.0;
+  double amplitude_px = 0.1;
+  double scale_px = 64.0;
 };
 
 /// Disparity quantization: d = f * b / z rounded to 1 / steps_per_px px (Khoshelham &

@@ -23,6 +23,7 @@ nlohmann::json noise_config_json(const NoiseConfig& c) {
                     {"dot_sigma_px", c.pattern.dot_sigma_px},
                     {"registration_gain", c.pattern.registration_gain}};
     j["ir"] = {{"ambient", c.ir.ambient},
+               {"speckle_contrast", c.ir.speckle_contrast},
                {"read_noise", c.ir.read_noise},
                {"shot_noise", c.ir.shot_noise},
                {"blur_sigma_px", c.ir.blur_sigma_px}};

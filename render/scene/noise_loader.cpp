@@ -127,9 +127,10 @@ void read_structured_light(const YamlReader& in, const YAML::Node& node, NoiseCo
           s.number("dot_sigma_px", c.pattern.dot_sigma_px, 0.2, 4);
           s.number("registration_gain", c.pattern.registration_gain, 0, 20);
         });
-  stage(in, node, "ir", {"ambient", "read_noise", "shot_noise", "blur_sigma_px"},
+  stage(in, node, "ir", {"ambient", "speckle_contrast", "read_noise", "shot_noise", "blur_sigma_px"},
         [&](const StageReader& s) {
           s.number("ambient", c.ir.ambient, 0, 100);
+          s.number("speckle_contrast", c.ir.speckle_contrast, 0, 2);
           s.number("read_noise", c.ir.read_noise, 0, 10);
           s.number("shot_noise", c.ir.shot_noise, 0, 10);
           s.number("blur_sigma_px", c.ir.blur_sigma_px, 0, 4);
@@ -231,7 +232,8 @@ std::string noise_profile_yaml(const NoiseConfig& c, const std::string& comment)
     o << "pattern: {device_seed: " << c.pattern.device_seed
       << ", dot_density: " << c.pattern.dot_density << ", dot_sigma_px: " << c.pattern.dot_sigma_px
       << ", registration_gain: " << c.pattern.registration_gain << "}\n";
-    o << "ir: {ambient: " << c.ir.ambient << ", read_noise: " << c.ir.read_noise
+    o << "ir: {ambient: " << c.ir.ambient << ", speckle_contrast: " << c.ir.speckle_contrast
+      << ", read_noise: " << c.ir.read_noise
       << ", shot_noise: " << c.ir.shot_noise << ", blur_sigma_px: " << c.ir.blur_sigma_px
       << "}\n";
     o << "matcher: {window_px: " << c.matcher.window_px
