@@ -14,6 +14,26 @@ namespace {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr int kTileRows = 16, kTileColumns = 64;
 
+/// sums[x] = in[x] + ... + in[x + length - 1] for x < count - length + 1, built from runs of
+/// 1, 2, 4, ... entries (each from two of the last): a few vectorized adds per entry for any
+/// length, each sum in a fixed order.
+void window_sums(const float* in, int count, int length, std::vector<float>& runs,
+                 std::vector<float>& sums) {
+  const auto n = std::size_t(count);
+  sums.assign(n, 0.f);
+  runs.assign(in, in + n);  // runs of 1
+  int covered = 0;          // entries of the window already in sums
+  for (int run = 1; run <= length; run *= 2) {
+    if (length & run) {  // this power of two is in the length: add the run after `covered`
+      for (std::size_t x = 0; x + std::size_t(covered + run) <= n; ++x)
+        sums[x] += runs[x + std::size_t(covered)];
+      covered += run;
+    }
+    if (run * 2 > length) break;
+    for (std::size_t x = 0; x + std::size_t(run) < n; ++x) runs[x] += runs[x + std::size_t(run)];
+  }
+}
+
 /// Mean and inverse standard deviation of every (2h+1)^2 window of a width x height image
 /// whose windows lie inside it; 0 inverse deviation where the window's deviation is below
 /// min_sd (no texture to match) or leaves the image.
@@ -26,34 +46,48 @@ void window_moments(const std::vector<float>& image, int width, int height, int 
   const float min_var = float(min_sd * min_sd);
   parallel_for(std::size_t(std::max(0, height - 2 * h)), threads, [&](std::size_t k) {
     const std::size_t v = k + std::size_t(h);
-    thread_local std::vector<float> s1, s2;
+    thread_local std::vector<float> s1, s2, runs, a, b;
     s1.assign(W, 0.f), s2.assign(W, 0.f);
     for (int j = -h; j <= h; ++j) {
       const float* row = image.data() + (v + std::size_t(j)) * W;
       for (std::size_t u = 0; u < W; ++u) s1[u] += row[u], s2[u] += row[u] * row[u];
     }
+    window_sums(s1.data(), width, 2 * h + 1, runs, a);
+    window_sums(s2.data(), width, 2 * h + 1, runs, b);
     for (int u = h; u < width - h; ++u) {
-      float a = 0.f, b = 0.f;
-      for (int j = -h; j <= h; ++j) a += s1[std::size_t(u + j)], b += s2[std::size_t(u + j)];
-      const float m = a * inv_n, var = b * inv_n - m * m;
+      const float m = a[std::size_t(u - h)] * inv_n;
+      const float var = b[std::size_t(u - h)] * inv_n - m * m;
       mean[v * W + std::size_t(u)] = m;
       inv_sd[v * W + std::size_t(u)] = var > min_var ? 1.f / std::sqrt(var) : 0.f;
     }
   });
 }
 
-/// Sliding minimum and maximum over 2h+1 entries of a strided line, NaN skipped.
-void line_min_max(const float* lo_in, const float* hi_in, std::size_t stride, int count, int h,
-                  float* lo_out, float* hi_out) {
-  for (int i = 0; i < count; ++i) {
-    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-    for (int j = std::max(0, i - h); j <= std::min(count - 1, i + h); ++j) {
-      const float a = lo_in[std::size_t(j) * stride], b = hi_in[std::size_t(j) * stride];
-      if (a < lo) lo = a;
-      if (b > hi) hi = b;
+/// Sliding minimum of lo and maximum of hi over 2h+1 entries of a row (clamped at its ends):
+/// the row padded with neutral values, then runs of 1, 2, 4, ... entries as in window_sums.
+void row_min_max(const float* lo, const float* hi, int count, int h, float* lo_out,
+                 float* hi_out) {
+  thread_local std::vector<float> a, b;
+  const float inf = std::numeric_limits<float>::infinity();
+  const auto n = std::size_t(count + 2 * h);
+  a.assign(n, inf), b.assign(n, -inf);
+  std::copy(lo, lo + count, a.begin() + h), std::copy(hi, hi + count, b.begin() + h);
+  const int length = 2 * h + 1;
+  std::fill(lo_out, lo_out + count, inf), std::fill(hi_out, hi_out + count, -inf);
+  int covered = 0;
+  for (int run = 1; run <= length; run *= 2) {
+    if (length & run) {
+      for (int x = 0; x < count; ++x) {
+        lo_out[x] = std::min(lo_out[x], a[std::size_t(x + covered)]);
+        hi_out[x] = std::max(hi_out[x], b[std::size_t(x + covered)]);
+      }
+      covered += run;
     }
-    lo_out[std::size_t(i) * stride] = lo;
-    hi_out[std::size_t(i) * stride] = hi;
+    if (run * 2 > length) break;
+    for (std::size_t x = 0; x + std::size_t(run) < n; ++x) {
+      a[x] = std::min(a[x], a[x + std::size_t(run)]);
+      b[x] = std::max(b[x], b[x + std::size_t(run)]);
+    }
   }
 }
 
@@ -115,10 +149,20 @@ void BlockMatcher::search_ranges(const std::vector<float>& true_disparity, int w
     hi[i] = std::isfinite(d) ? d : -std::numeric_limits<float>::infinity();
   }
   parallel_for(std::size_t(height), threads, [&](std::size_t v) {
-    line_min_max(&lo[v * W], &hi[v * W], 1, width, h, &lo2[v * W], &hi2[v * W]);
+    row_min_max(&lo[v * W], &hi[v * W], width, h, &lo2[v * W], &hi2[v * W]);
   });
-  parallel_for(W, threads, [&](std::size_t u) {
-    line_min_max(&lo2[u], &hi2[u], W, height, h, &lo[u], &hi[u]);
+  // Down the columns, a row at a time so the loops run along memory.
+  parallel_for(std::size_t(height), threads, [&](std::size_t v) {
+    float* out_lo = &lo[v * W];
+    float* out_hi = &hi[v * W];
+    std::fill(out_lo, out_lo + W, std::numeric_limits<float>::infinity());
+    std::fill(out_hi, out_hi + W, -std::numeric_limits<float>::infinity());
+    for (int j = std::max(0, int(v) - h); j <= std::min(height - 1, int(v) + h); ++j) {
+      const float* in_lo = &lo2[std::size_t(j) * W];
+      const float* in_hi = &hi2[std::size_t(j) * W];
+      for (std::size_t u = 0; u < W; ++u)
+        out_lo[u] = std::min(out_lo[u], in_lo[u]), out_hi[u] = std::max(out_hi[u], in_hi[u]);
+    }
   });
   range.lo.assign(N, 1);
   range.hi.assign(N, 0);
@@ -131,7 +175,7 @@ void BlockMatcher::search_ranges(const std::vector<float>& true_disparity, int w
 }
 
 void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>& true_disparity,
-                         const ReferencePattern& reference, int threads,
+                         const ReferencePattern& reference, int stride, int threads,
                          std::vector<float>& disparity) const {
   const int W = reference.width, H = reference.height, h = half_window();
   const std::size_t S = std::size_t(reference.stride());
@@ -152,6 +196,7 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
     int tile_lo = reference.margin + 1, tile_hi = -reference.margin - 1;
     for (int r = 0; r < th; ++r)
       for (int x = 0; x < tw; ++x) {
+        if ((v0 + r) % stride != 0 || (u0 + x) % stride != 0) continue;
         const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
         if (range_.lo[p] > range_.hi[p] || inv_sd_[p] == 0.f) continue;
         tile_lo = std::min(tile_lo, int(range_.lo[p]));
@@ -159,14 +204,16 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
       }
     if (tile_lo > tile_hi) return;
     const int shifts = tile_hi - tile_lo + 1, pixels = tw * th;
-    thread_local std::vector<float> product, column, score;
+    thread_local std::vector<float> product, column, score, runs, sums;
     thread_local std::vector<char> wanted;
     product.resize(std::size_t(th + 2 * h) * std::size_t(ew));
     column.resize(std::size_t(ew));
-    score.assign(std::size_t(shifts) * std::size_t(pixels), -2.f);
+    // Every score a pixel reads is written below (its whole search range is wanted).
+    score.resize(std::size_t(shifts) * std::size_t(pixels));
     wanted.assign(std::size_t(shifts), 0);
     for (int r = 0; r < th; ++r)
       for (int x = 0; x < tw; ++x) {
+        if ((v0 + r) % stride != 0 || (u0 + x) % stride != 0) continue;
         const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
         if (range_.lo[p] > range_.hi[p] || inv_sd_[p] == 0.f) continue;
         for (int d = range_.lo[p]; d <= range_.hi[p]; ++d) wanted[std::size_t(d - tile_lo)] = 1;
@@ -184,27 +231,35 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
       }
       float* sc = score.data() + std::size_t(d - tile_lo) * std::size_t(pixels);
       for (int r = 0; r < th; ++r) {
-        std::fill(column.begin(), column.end(), 0.f);
-        for (int k = 0; k <= 2 * h; ++k) {
-          const float* in = product.data() + std::size_t(r + k) * std::size_t(ew);
-          for (int c = 0; c < ew; ++c) column[std::size_t(c)] += in[c];
+        // The window's column sums slide down a row: add the row entering, drop the one left.
+        if (r == 0) {
+          std::fill(column.begin(), column.end(), 0.f);
+          for (int k = 0; k <= 2 * h; ++k) {
+            const float* in = product.data() + std::size_t(k) * std::size_t(ew);
+            for (int c = 0; c < ew; ++c) column[std::size_t(c)] += in[c];
+          }
+        } else {
+          const float* enter = product.data() + std::size_t(r + 2 * h) * std::size_t(ew);
+          const float* leave = product.data() + std::size_t(r - 1) * std::size_t(ew);
+          for (int c = 0; c < ew; ++c) column[std::size_t(c)] += enter[c] - leave[c];
         }
+        if ((v0 + r) % stride != 0) continue;
+        window_sums(column.data(), ew, 2 * h + 1, runs, sums);
         const std::size_t v = std::size_t(v0 + r);
         const float* mean = mean_.data() + v * std::size_t(W) + std::size_t(u0);
         const float* inv_sd = inv_sd_.data() + v * std::size_t(W) + std::size_t(u0);
         const std::size_t q0 = v * S + std::size_t(u0 + d + reference.margin);
         const float* ref_mean = reference.window_mean.data() + q0;
         const float* ref_inv_sd = reference.window_inv_sd.data() + q0;
-        for (int x = 0; x < tw; ++x) {
-          float s = 0.f;
-          for (int j = 0; j <= 2 * h; ++j) s += column[std::size_t(x + j)];
-          sc[r * tw + x] = (s * inv_n - mean[x] * ref_mean[x]) * inv_sd[x] * ref_inv_sd[x];
-        }
+        for (int x = 0; x < tw; ++x)
+          sc[r * tw + x] =
+              (sums[std::size_t(x)] * inv_n - mean[x] * ref_mean[x]) * inv_sd[x] * ref_inv_sd[x];
       }
     }
     // 2. Each pixel's best shift, its validity, its sub-pixel refinement.
     for (int r = 0; r < th; ++r)
       for (int x = 0; x < tw; ++x) {
+        if ((v0 + r) % stride != 0 || (u0 + x) % stride != 0) continue;
         const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
         const int lo = range_.lo[p], hi = range_.hi[p];
         if (lo > hi || inv_sd_[p] == 0.f) continue;

@@ -38,9 +38,12 @@ class BlockMatcher {
   /// Disparity (px, relative to the reference, on the 1/steps_per_px lattice) of every pixel
   /// of the width x height `ir` image, NaN where the match fails a validity test or the window
   /// leaves the image. `true_disparity` (NaN where no surface) bounds the search: every shift
-  /// present in a pixel's window, widened by search_margin_px.
+  /// present in a pixel's window, widened by search_margin_px. Only pixels whose row and column
+  /// are multiples of `stride` are matched (a stream narrower than the IR image reads no
+  /// others); the rest stay NaN.
   void match(const std::vector<float>& ir, const std::vector<float>& true_disparity,
-             const ReferencePattern& reference, int threads, std::vector<float>& disparity) const;
+             const ReferencePattern& reference, int stride, int threads,
+             std::vector<float>& disparity) const;
 
   int half_window() const { return config_.window_px / 2; }
 

@@ -23,10 +23,9 @@ NoiseModel::NoiseModel(NoiseConfig config)
 void NoiseModel::apply(Frame& frame, const Caster& caster, std::uint64_t seed) const {
   if (!config_.enabled()) return;
   if (structured_) {
-    Stopwatch clock;
     structured_->apply(frame, caster, seed);
-    times_ = NoiseStageTimes{};
-    times_.per_pixel = clock.millis();
+    const StructuredLight::Times& t = structured_->last_times();
+    times_ = NoiseStageTimes{t.cast, t.shadow, t.ir, t.match};
     return;
   }
   const int threads = caster.threads();

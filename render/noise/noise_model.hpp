@@ -27,12 +27,14 @@
 
 namespace kinsim {
 
-/// Wall time in ms of each part of one NoiseModel::apply, for `kinsim bench render`.
+/// Wall time in ms of each part of one NoiseModel::apply, for `kinsim bench render`. The
+/// structured-light sensor (`kinect`) fills them with its own stages, as noted.
 struct NoiseStageTimes {
-  double lateral = 0;    ///< lateral jitter
+  double lateral = 0;    ///< lateral jitter (kinect: casting the matching-resolution image)
   double shadow = 0;     ///< projector shadow: facing test and occlusion rays
-  double window = 0;     ///< preparing the correlation window test
+  double window = 0;     ///< preparing the correlation window test (kinect: the IR image)
   double per_pixel = 0;  ///< window test, axial noise, quantization, dropouts, points
+                         ///< (kinect: window matching and depth)
 };
 
 class NoiseModel {

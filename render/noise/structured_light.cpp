@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/parallel.hpp"
+#include "common/stopwatch.hpp"
 #include "render/noise/counter_rng.hpp"
 
 namespace kinsim {
@@ -60,11 +61,19 @@ void StructuredLight::prepare_device(const SensorModel& m, int threads) const {
 
 void StructuredLight::apply(Frame& frame, const Caster& caster, std::uint64_t seed) const {
   const int threads = caster.threads();
+  Stopwatch clock;
+  auto lap = [&clock] {
+    const double ms = clock.millis();
+    clock.restart();
+    return ms;
+  };
   Frame& m = matching_frame(frame, caster);
   prepare_device(m.sensor, threads);
+  times_.cast = lap();
   const double fb = reference_.fb, z_ref = config_.matcher.reference_depth;
   // 1. The projector lights what it sees.
   shadow_.apply(m, caster);
+  times_.shadow = lap();
   // 2. The IR image of the lit scene.
   const auto& objects = caster.world().objects();
   by_instance_.assign(objects.size(), Frame::kInvalid);
@@ -73,13 +82,16 @@ void StructuredLight::apply(Frame& frame, const Caster& caster, std::uint64_t se
   ir_reflectance(m, by_instance_, reflectance_);
   const CounterRng rng(seed, std::uint64_t(frame.index));
   ir_image_.render(m, reflectance_, *pattern_, fb, rng, threads, ir_);
+  times_.ir = lap();
   // 3. Matching, searched around the disparities the window's surfaces have.
   true_disparity_.resize(m.size());
   for (std::size_t i = 0; i < m.size(); ++i)
     true_disparity_[i] = float(fb / z_ref - fb / double(m.gt_depth[i]));  // NaN: no surface
-  matcher_.match(ir_, true_disparity_, reference_, threads, disparity_);
+  const int stride = std::max(1, m.width() / frame.width());
+  matcher_.match(ir_, true_disparity_, reference_, stride, threads, disparity_);
   // 4. Depth from disparity, as the stream reports it.
   report_depth(m, frame);
+  times_.match = lap();
 }
 
 /// Depth of each stream pixel from its matching pixel's disparity: whole depth units, no

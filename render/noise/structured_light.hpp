@@ -37,6 +37,12 @@ class StructuredLight {
   const std::vector<float>& last_disparity() const { return disparity_; }
   int matching_width() const { return reference_.width; }
 
+  /// Wall time (ms) of each stage of the last apply().
+  struct Times {
+    double cast = 0, shadow = 0, ir = 0, match = 0;
+  };
+  const Times& last_times() const { return times_; }
+
  private:
   Frame& matching_frame(Frame& frame, const Caster& caster) const;
   void prepare_device(const SensorModel& matching, int threads) const;
@@ -50,6 +56,7 @@ class StructuredLight {
   mutable ReferencePattern reference_;
   mutable Frame matching_;
   mutable std::vector<float> reflectance_, by_instance_, ir_, true_disparity_, disparity_;
+  mutable Times times_;
 };
 
 /// The sensor at the resolution it matches on: `width` px wide, same field of view, its pixel
