@@ -36,7 +36,7 @@ TEST(NoiseScene, PresetsByName) {
 
 TEST(NoiseScene, MappingOverridesEachStage) {
   const NoiseConfig c = parse(R"(noise:
-  model: kinect
+  model: kinect-fast
   matching_width: 320
   shadow: {enabled: false}
   lateral: {sigma_px: 0.8, method: recast}
@@ -45,7 +45,7 @@ TEST(NoiseScene, MappingOverridesEachStage) {
   dropout: {grazing_deg: 70, grazing_ramp_deg: 2, window_px: 7, min_consistent: 0.5, jump_px: 1, range: false}
 )")
                             .noise;
-  EXPECT_EQ(c.model, NoiseConfig::Model::kKinect);
+  EXPECT_EQ(c.model, NoiseConfig::Model::kKinectFast);
   EXPECT_EQ(c.matching_width, 320);
   EXPECT_FALSE(c.shadow.enabled);
   EXPECT_DOUBLE_EQ(c.lateral.sigma_px, 0.8);
@@ -56,7 +56,7 @@ TEST(NoiseScene, MappingOverridesEachStage) {
   EXPECT_FALSE(c.dropout.range);
   // The manifest's record of it.
   const nlohmann::json j = noise_config_json(c);
-  EXPECT_EQ(j["model"], "kinect");
+  EXPECT_EQ(j["model"], "kinect-fast");
   EXPECT_EQ(j["lateral"]["method"], "recast");
   EXPECT_EQ(j["dropout"]["window_px"], 7);
   EXPECT_EQ(noise_config_json(NoiseConfig{}).dump(), R"({"model":"none"})");
@@ -86,7 +86,7 @@ TEST(NoiseScene, UnknownKeysAndBadValuesNameTheirLine) {
       {"noise:\n  model: kinect\n  dropout: {grazing_deg: 95}\n",
        "test.yaml:3: noise.dropout.grazing_deg must be in"},
       {"noise:\n  model: kinect\n  quantization: {steps_per_px: 0}\n",
-       "test.yaml:3: noise.quantization.steps_per_px must be > 0"},
+       "test.yaml:3: noise.quantization.steps_per_px must be in [1, 256]"},
   };
   for (const Case& c : cases) {
     const std::string msg = error_of(c.yaml);

@@ -19,7 +19,7 @@ using namespace test;
 /// The sensor without IR noise or device distortion: what is left is the matcher itself.
 NoiseConfig noiseless() {
   NoiseConfig c = structured_light();
-  c.ir.read_noise = c.ir.shot_noise = 0;
+  c.ir.read_noise = c.ir.shot_noise = c.ir.speckle_contrast = 0;
   c.distortion.enabled = false;
   return c;
 }
