@@ -131,7 +131,7 @@ json cluster_descriptors(const std::vector<Eigen::Vector3f>& points,
 
 /// PCL's Stanford bunny (397 points with normals and curvature), searched by brute force.
 json bunny(const GoldenRun& run) {
-  const std::string file = std::string(KINSIM_SOURCE_DIR) + "/../shared/data/pcl/bun0.pcd";
+  const std::string file = std::string(KINSIM_SOURCE_DIR) + "/tests/data/bun0.pcd";
   const core::PcdCloud pcd = core::read_pcd(file);
   if (pcd.normals.size() != pcd.points.size() || pcd.curvature.size() != pcd.points.size())
     throw std::runtime_error(file + ": no normals or curvature");
@@ -155,7 +155,7 @@ json bunny(const GoldenRun& run) {
                          {"cluster_tolerance_m", cvfh.cluster_tolerance},
                          {"angle_threshold_rad", cvfh.angle_threshold},
                          {"min_points", cvfh.min_points}};
-  out["input"] = {{"file", "../shared/data/pcl/bun0.pcd"},
+  out["input"] = {{"file", "tests/data/bun0.pcd"},
                   {"points", pcd.points.size()},
                   {"radius_m", kRadius},
                   {"descriptors_use", "the file's own normals and curvature"}};

@@ -364,7 +364,7 @@ NoiseValidation validate_noise(int threads) {
     r.step_edge_depth = target.noisy(kinect()).depth;
   }
   const std::filesystem::path real =
-      std::filesystem::path(KINSIM_SOURCE_DIR) / ".." / "shared" / "data" / "pcl" / "office1.pcd";
+      std::filesystem::path(KINSIM_SOURCE_DIR) / "tests" / "data" / "office1.pcd";
   r.real_file = real.lexically_normal().string();
   if (std::filesystem::exists(real)) r.real_levels = measure_real(real, r.fb);
   for (const RealLevelBin& b : r.real_levels)

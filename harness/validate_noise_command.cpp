@@ -371,7 +371,7 @@ nlohmann::json noise_validation_report(const NoiseValidation& r) {
                     {"spacing_m", num(b.spacing)},
                     {"step_formula_m", num(b.step_formula)},
                     {"implied_fb_px_m", num(b.implied_fb)}});
-  j["real_kinect"] = {{"file", "../shared/data/pcl/office1.pcd"}, {"bins", real}};
+  j["real_kinect"] = {{"file", "tests/data/office1.pcd"}, {"bins", real}};
   return j;
 }
 

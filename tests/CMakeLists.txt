@@ -2,7 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(KINSIM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data/pcl)
+set(KINSIM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 
 function(kinsim_test_folder name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)

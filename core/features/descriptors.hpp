@@ -1,5 +1,5 @@
 #pragma once
-/// Histogram descriptors with PCL 1.13's numerics (see ../shared/reference/pcl-descriptors.md):
+/// Histogram descriptors with PCL 1.13's numerics (Rusu et al. 2008, 2009; see docs/descriptors.md):
 /// PFH (125 bins) and FPFH (33 bins), bin for bin what PFHEstimation and FPFHEstimation give for
 /// the same points, normals and neighbourhoods.
 

@@ -2,7 +2,7 @@
 /// Depth-adaptive smoothing of an object's points along their lines of sight, before normals:
 /// the Kinect's error lies along the ray (axial sigma_z(z) = 0.0012 + 0.0019 (z - 0.4)^2 m,
 /// Nguyen et al. 2012, on top of 1/8-px disparity steps of 2.85e-3 z^2 m, Khoshelham & Elberink
-/// 2012; ../shared/reference/kinect-noise.md), several cm at 3.5 m, so normals over raw far
+/// 2012; docs/noise-model.md), several cm at 3.5 m, so normals over raw far
 /// points follow the noise. Each point keeps its ray and takes a bilateral mean of the ranges
 /// of the points seen within a fixed angle of it, weighted by a Gaussian in range difference
 /// whose width follows that noise: the noise averages out, a depth step (much larger than the

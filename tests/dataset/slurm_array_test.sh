@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Brings up a real one-node Slurm cluster (slurm-wlm + munge, the recipe of
-# shared/reference/slurm-one-node.md), generates a dataset as a 4-task job array with the
+# Brings up a real one-node Slurm cluster (slurm-wlm + munge, with the
+# slurm.conf written below), generates a dataset as a 4-task job array with the
 # shipped examples/slurm/dataset_array.sbatch plus a dependent merge job, and requires the
 # result to equal a one-process run byte for byte. Every daemon it starts is stopped by PID.
 # Fails (never skips) when Slurm cannot come up.
