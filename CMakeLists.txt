@@ -42,6 +42,7 @@ add_subdirectory(render)
 add_subdirectory(core)
 add_subdirectory(recognition)
 add_subdirectory(harness)
+add_subdirectory(apps)
 
 if(KINSIM_BUILD_TESTS)
   enable_testing()

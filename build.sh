@@ -58,7 +58,7 @@ case "$cmd" in
   demo)
     configure_and_build
     rm -rf out/demo
-    "$BUILD_DIR/harness/kinsim" demo --out out/demo "$@"
+    "$BUILD_DIR/apps/kinsim/kinsim" demo --out out/demo "$@"
     ;;
   install)
     prefix=${1:-/usr/local}

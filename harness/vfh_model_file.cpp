@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "harness/command.hpp"
+#include "harness/usage.hpp"
 
 namespace kinsim::cli {
 

@@ -30,12 +30,9 @@ if(TARGET kinsim_core_tests)
 endif()
 if(TARGET kinsim_harness_tests)
   add_dependencies(kinsim_harness_tests kinsim)
-  # The golden comparison rules are plain JSON code: tested in-process.
-  target_sources(kinsim_harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/harness/golden_compare.cpp)
-  # So is the shape classes' per-point ground truth.
-  target_sources(kinsim_harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/harness/shape_truth.cpp)
-  # And the training instances' seed selection.
-  target_sources(kinsim_harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/harness/shape_coverage.cpp)
+  # The golden comparison rules, the shape classes' per-point ground truth and the training
+  # instances' seed selection are tested in-process, from the harness library.
+  target_link_libraries(kinsim_harness_tests PRIVATE kinsim::harness)
 endif()
 kinsim_test_folder(kinsim_recognition_tests recognition kinsim::recognition
   nlohmann_json::nlohmann_json)

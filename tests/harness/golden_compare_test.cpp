@@ -1,10 +1,10 @@
-/// The comparison rules of golden cases (harness/golden_compare.cpp, compiled into this test):
+/// The comparison rules of golden cases (harness/golden/golden_compare.cpp, in kinsim::harness):
 /// exact and tolerant numbers, the first difference named by path, hashes after summaries,
 /// experiments without their timings.
 
 #include <gtest/gtest.h>
 
-#include "harness/golden_compare.hpp"
+#include "harness/golden/golden_compare.hpp"
 
 namespace {
 

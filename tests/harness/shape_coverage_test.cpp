@@ -1,12 +1,12 @@
-/// The training instances' seed selection (harness/shape_coverage.cpp, compiled into this
-/// test): the chosen instances reach the ends of the generator's size and proportion ranges
+/// The training instances' seed selection (harness/experiments/shapes/shape_coverage.cpp, in
+/// kinsim::harness): the chosen instances reach the ends of the generator's size and proportion ranges
 /// that the pool holds, which the first seeds alone do not.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "harness/shape_coverage.hpp"
+#include "harness/experiments/shapes/shape_coverage.hpp"
 
 namespace {
 

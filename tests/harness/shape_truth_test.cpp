@@ -1,10 +1,10 @@
-/// The per-point ground truth of the shape classes (harness/shape_truth.cpp, compiled into
-/// this test) on hand-placed points: the crease bands, and the floor band that the shapes
+/// The per-point ground truth of the shape classes (harness/experiments/shapes/shape_truth.cpp,
+/// in kinsim::harness) on hand-placed points: the crease bands, and the floor band that the shapes
 /// standing on the floor leave unscored.
 
 #include <gtest/gtest.h>
 
-#include "harness/shape_truth.hpp"
+#include "harness/experiments/shapes/shape_truth.hpp"
 
 namespace {
 

@@ -1,0 +1,31 @@
+#pragma once
+/// The motion detector's parameters for a run and its report, shared by
+/// `kinsim motion` and `kinsim validate-motion` (the command line binds them in
+/// apps/kinsim/cli_options.hpp).
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/motion/motion_detection.hpp"
+#include "core/normals/normal_estimation.hpp"
+
+namespace kinsim::cli {
+
+struct MotionRunOptions {
+  core::MotionOptions motion;
+  /// Normals for the turn test when the input has none: method and radius.
+  std::string normal_method = "fast";
+  float normal_radius = 0.03f;
+  /// Fast method's window. 20 rather than IntegralImageNormalEstimation's 10: at 1.5-3.5 m the
+  /// Kinect's disparity steps tilt 10-pixel windows by 4-18 deg (median) from frame to frame,
+  /// 30-pixel windows by 0.9-1.5 deg; 20 gave the best precision and recall (validate-motion).
+  float normal_window_px = 20.0f;
+
+  /// Throws UsageError for values out of range.
+  void validate() const;
+  core::NormalOptions normal_options(int threads) const;
+  nlohmann::json json() const;
+};
+
+}  // namespace kinsim::cli

@@ -1,0 +1,39 @@
+#include "harness/scene_overrides.hpp"
+
+#include "harness/usage.hpp"
+#include "render/scene/default_scene.hpp"
+
+#ifndef KINSIM_SOURCE_DIR
+#define KINSIM_SOURCE_DIR "."
+#endif
+
+namespace kinsim::cli {
+
+SceneSpec SceneOverrides::load() const {
+  SceneSpec spec = scene.empty() ? parse_scene(default_scene_yaml(), default_scene_name(),
+                                               std::filesystem::path(KINSIM_SOURCE_DIR) / "scenes")
+                                 : load_scene(scene);
+  if (!sensor.empty()) {
+    auto preset = SensorModel::preset(sensor);
+    if (!preset)
+      throw UsageError("--sensor: unknown sensor '" + sensor +
+                       "' (expected kinect-vga or kinect-qvga)");
+    spec.sensor = *preset;
+  }
+  if (frames) {
+    if (*frames < 1) throw UsageError("--frames must be >= 1, got " + std::to_string(*frames));
+    spec.frames = *frames;
+  }
+  if (seed) {
+    if (*seed < 0) throw UsageError("--seed must be >= 0");
+    spec.seed = static_cast<std::uint64_t>(*seed);
+  }
+  if (!noise.empty()) {
+    const auto preset = NoiseConfig::preset(noise);
+    if (!preset) throw UsageError("--noise: unknown noise model '" + noise + "'");
+    spec.noise = *preset;
+  }
+  return spec;
+}
+
+}  // namespace kinsim::cli
