@@ -37,8 +37,12 @@ if(KINSIM_MARCH)
   target_compile_options(kinsim_warnings INTERFACE -march=${KINSIM_MARCH})
 endif()
 
+include(cmake/KinsimPcl.cmake)
+
 add_subdirectory(common)
 add_subdirectory(render)
+add_subdirectory(procedural)
+add_subdirectory(dataset)
 add_subdirectory(core)
 add_subdirectory(recognition)
 add_subdirectory(harness)
@@ -49,7 +53,8 @@ if(KINSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# ---- Installed CMake package: find_package(kinsim) -> kinsim::render, core, recognition
+# ---- Installed CMake package: find_package(kinsim) -> kinsim::common, render, procedural,
+# dataset, core, recognition
 include(CMakePackageConfigHelpers)
 set(KINSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kinsim)
 install(EXPORT kinsimTargets NAMESPACE kinsim:: DESTINATION ${KINSIM_CMAKE_DIR})

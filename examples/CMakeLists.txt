@@ -7,3 +7,6 @@ find_package(kinsim REQUIRED)
 
 add_executable(render_one_frame render_one_frame.cpp)
 target_link_libraries(render_one_frame PRIVATE kinsim::render)
+
+add_executable(one_generated_model one_generated_model.cpp)
+target_link_libraries(one_generated_model PRIVATE kinsim::dataset kinsim::procedural)

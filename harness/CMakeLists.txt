@@ -15,21 +15,15 @@ add_library(kinsim_harness STATIC ${KINSIM_HARNESS_SOURCES})
 add_library(kinsim::harness ALIAS kinsim_harness)
 target_compile_definitions(kinsim_harness PRIVATE KINSIM_VERSION="${PROJECT_VERSION}"
   KINSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(kinsim_harness PUBLIC kinsim::render kinsim::core kinsim::recognition
+target_link_libraries(kinsim_harness PUBLIC kinsim::dataset kinsim::procedural kinsim::render
+  kinsim::core kinsim::recognition
   nlohmann_json::nlohmann_json PRIVATE kinsim_warnings embree TBB::tbb)
 
 # kinsim bench core measures against PCL 1.13 in the same process. PCL's headers reach only
 # bench/pcl_baseline.cpp (as system headers, so their warnings stay out of ours); its libraries
 # link into the harness alone.
 find_package(PCL 1.13 REQUIRED COMPONENTS common features search kdtree io)
-# (-isystem /usr/include would break the standard library's #include_next, so it is skipped.)
-set(KINSIM_PCL_FLAGS ${PCL_DEFINITIONS})
-foreach(dir ${PCL_INCLUDE_DIRS})
-  if(NOT dir STREQUAL "/usr/include")
-    list(APPEND KINSIM_PCL_FLAGS "-isystem${dir}")
-  endif()
-endforeach()
-set_source_files_properties(bench/pcl_baseline.cpp PROPERTIES COMPILE_OPTIONS "${KINSIM_PCL_FLAGS}")
+kinsim_pcl_sources(bench/pcl_baseline.cpp)
 target_link_libraries(kinsim_harness PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_FEATURES_LIBRARIES}
   ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_IO_LIBRARIES})
 

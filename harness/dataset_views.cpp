@@ -10,7 +10,7 @@
 
 #include "common/parallel.hpp"
 #include "core/io/pcd_cloud.hpp"
-#include "render/dataset/dataset_manifest.hpp"
+#include "dataset/dataset_manifest.hpp"
 
 namespace kinsim::cli {
 

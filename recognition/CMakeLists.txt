@@ -17,14 +17,7 @@ target_link_libraries(kinsim_recognition PUBLIC kinsim::core kinsim::common Eige
 # PCL's plane RANSAC and Euclidean clustering reach segmentation/segmentation.cpp alone, as system
 # headers; its libraries link privately.
 find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus search kdtree segmentation)
-set(KINSIM_RECOGNITION_PCL_FLAGS ${PCL_DEFINITIONS})
-foreach(dir ${PCL_INCLUDE_DIRS})
-  if(NOT dir STREQUAL "/usr/include")
-    list(APPEND KINSIM_RECOGNITION_PCL_FLAGS "-isystem${dir}")
-  endif()
-endforeach()
-set_source_files_properties(segmentation/segmentation.cpp PROPERTIES
-  COMPILE_OPTIONS "${KINSIM_RECOGNITION_PCL_FLAGS}")
+kinsim_pcl_sources(segmentation/segmentation.cpp)
 target_link_libraries(kinsim_recognition PRIVATE ${PCL_COMMON_LIBRARIES}
   ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
   ${PCL_SEGMENTATION_LIBRARIES})

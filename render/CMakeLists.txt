@@ -1,6 +1,7 @@
-# kinsim::render — scene model, mesh import, sensor, Embree casting, noise, writers.
-# Each stage compiles as its own object library (so it builds and tests alone); together they
-# form the one installed static library.
+# kinsim::render — scene model, meshes and primitives, sensor, Embree casting, noise, writers.
+# The stages compile as four object libraries (mesh with sensor and frame; io; scene; cast with
+# noise and sequence), so mesh and io build and test alone; together they form the one installed
+# static library.
 # TinyGLTF precedes assimp: assimp's draco carries its own tinygltf, and the first one in the
 # link line is the one every caller gets.
 set(KINSIM_RENDER_DEPS embree TinyGLTF::TinyGLTF assimp::assimp yaml-cpp
@@ -23,7 +24,7 @@ function(kinsim_render_part name)
   set(KINSIM_RENDER_PARTS ${KINSIM_RENDER_PARTS} kinsim_render_${name} PARENT_SCOPE)
 endfunction()
 
-kinsim_render_part(mesh mesh/*.cpp sensor/*.cpp frame/*.cpp ../meshes/procedural/*.cpp)
+kinsim_render_part(mesh mesh/*.cpp sensor/*.cpp frame/*.cpp)
 kinsim_render_part(io io/*.cpp)
 kinsim_render_part(scene scene/*.cpp)
 # The default scene is compiled in (see render/scene/default_scene.hpp).
@@ -44,7 +45,6 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     noise/counter_rng.cpp noise/window_links.cpp PROPERTIES COMPILE_OPTIONS
     "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")
 endif()
-kinsim_render_part(dataset dataset/*.cpp)
 
 set(objects)
 foreach(part ${KINSIM_RENDER_PARTS})
@@ -62,5 +62,3 @@ install(TARGETS kinsim_render EXPORT kinsimTargets)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/render FILES_MATCHING PATTERN "*.hpp"
   PATTERN "import_detail.hpp" EXCLUDE PATTERN "gltf_accessor.hpp" EXCLUDE
   PATTERN "yaml_reader.hpp" EXCLUDE)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/meshes/procedural/
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinsim/meshes/procedural FILES_MATCHING PATTERN "*.hpp")

@@ -3,8 +3,8 @@
 file(GLOB KINSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(kinsim ${KINSIM_APP_SOURCES})
 target_compile_definitions(kinsim PRIVATE KINSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(kinsim PRIVATE kinsim_warnings kinsim::harness kinsim::render kinsim::core
-  kinsim::recognition nlohmann_json::nlohmann_json embree TBB::tbb)
+target_link_libraries(kinsim PRIVATE kinsim_warnings kinsim::harness kinsim::dataset
+  kinsim::procedural kinsim::render kinsim::core kinsim::recognition nlohmann_json::nlohmann_json embree TBB::tbb)
 if(TARGET CLI11::CLI11)
   target_link_libraries(kinsim PRIVATE CLI11::CLI11)
 endif()

@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "apps/kinsim/commands.hpp"
+#include "dataset/dataset_generator.hpp"
+#include "dataset/dataset_manifest.hpp"
 #include "harness/progress.hpp"
-#include "render/dataset/dataset_generator.hpp"
-#include "render/dataset/dataset_manifest.hpp"
 
 namespace kinsim::cli {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "apps/kinsim/commands.hpp"
-#include "meshes/procedural/procedural_model.hpp"
+#include "procedural/procedural_model.hpp"
 #include "render/io/mesh_export.hpp"
 
 namespace kinsim::cli {

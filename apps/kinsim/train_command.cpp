@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/kinsim/commands.hpp"
+#include "dataset/dataset_generator.hpp"
 #include "harness/dataset_views.hpp"
 #include "harness/progress.hpp"
 #include "recognition/global/vfh_recognizer.hpp"
-#include "render/dataset/dataset_generator.hpp"
 #include "render/io/atomic_file.hpp"
 
 namespace kinsim::cli {

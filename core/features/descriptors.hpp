@@ -1,7 +1,7 @@
 #pragma once
-/// Histogram descriptors with PCL 1.13's numerics (Rusu et al. 2008, 2009; see docs/descriptors.md):
-/// PFH (125 bins) and FPFH (33 bins), bin for bin what PFHEstimation and FPFHEstimation give for
-/// the same points, normals and neighbourhoods.
+/// Histogram descriptors with PCL 1.13's numerics (Rusu et al. 2008, 2009; see
+/// docs/descriptors.md): PFH (125 bins) and FPFH (33 bins), bin for bin what PFHEstimation and
+/// FPFHEstimation give for the same points, normals and neighbourhoods.
 
 #include <array>
 #include <string>

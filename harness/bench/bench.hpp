@@ -26,7 +26,7 @@ nlohmann::json bench_render(const BenchOptions& options);
 
 /// kinsim bench core: the perception core against PCL 1.13 on the same organized cloud.
 struct CoreBenchOptions {
-  SceneOverrides scene;                 ///< the rendered input (noise on), unless `cloud` is given
+  SceneOverrides scene;               ///< the rendered input (noise on), unless `cloud` is given
   std::string cloud;                  ///< a real organized frame (.pcd); QVGA bins it 2x2
   std::string sensor;                 ///< empty: both resolutions
   std::vector<float> radii;           ///< m; empty: each section's own radii

@@ -19,9 +19,9 @@
 #include "core/search/organized_search.hpp"
 #include "harness/bench/bench.hpp"
 #include "harness/bench/bench_core_input.hpp"
-#include "harness/usage.hpp"
 #include "harness/bench/pcl_baseline.hpp"
 #include "harness/pictures/svg_plot.hpp"
+#include "harness/usage.hpp"
 #include "render/io/atomic_file.hpp"
 
 namespace kinsim::cli {

@@ -4,8 +4,8 @@
 
 #include "core/io/pcd_cloud.hpp"
 #include "core/search/organized_search.hpp"
-#include "harness/usage.hpp"
 #include "harness/frame_cloud.hpp"
+#include "harness/usage.hpp"
 #include "render/noise/noise_config.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 

@@ -7,8 +7,8 @@
 
 #include "common/stopwatch.hpp"
 #include "harness/bench/bench_suite.hpp"
-#include "harness/usage.hpp"
 #include "harness/pictures/svg_plot.hpp"
+#include "harness/usage.hpp"
 #include "render/io/atomic_file.hpp"
 
 namespace kinsim::cli {

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "dataset/dataset_spec.hpp"
 #include "harness/experiments/experiment.hpp"
 #include "harness/experiments/rendered_views.hpp"
 #include "harness/pictures/svg_plot.hpp"
@@ -21,7 +22,6 @@
 #include "recognition/global/height_profile.hpp"
 #include "recognition/global/vfh_recognizer.hpp"
 #include "recognition/global/view_extent.hpp"
-#include "render/dataset/dataset_spec.hpp"
 
 namespace kinsim::cli {
 

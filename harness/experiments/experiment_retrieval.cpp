@@ -13,12 +13,12 @@
 #include <optional>
 #include <sstream>
 
+#include "dataset/dataset_spec.hpp"
 #include "harness/experiments/experiment.hpp"
 #include "harness/experiments/rendered_views.hpp"
 #include "harness/pictures/svg_plot.hpp"
 #include "recognition/global/vfh_recognizer.hpp"
 #include "recognition/global/view_retrieval.hpp"
-#include "render/dataset/dataset_spec.hpp"
 
 namespace kinsim::cli {
 

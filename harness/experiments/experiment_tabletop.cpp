@@ -10,9 +10,9 @@
 #include <set>
 
 #include "harness/experiments/experiment.hpp"
-#include "harness/pictures/svg_plot.hpp"
 #include "harness/experiments/tabletop_rig.hpp"
-#include "meshes/procedural/parameter_draw.hpp"
+#include "harness/pictures/svg_plot.hpp"
+#include "procedural/parameter_draw.hpp"
 #include "recognition/cvfh/cluster_cvfh.hpp"
 #include "recognition/cvfh/cvfh_recognizer.hpp"
 #include "recognition/cvfh/height_gate.hpp"

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/stopwatch.hpp"
-#include "harness/usage.hpp"
 #include "harness/experiments/experiment.hpp"
+#include "harness/usage.hpp"
 #include "render/io/atomic_file.hpp"
 
 namespace kinsim::cli {

@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
+#include "dataset/dataset_generator.hpp"
 #include "harness/progress.hpp"
-#include "render/dataset/dataset_generator.hpp"
 #include "render/io/atomic_file.hpp"
 
 namespace kinsim::cli {

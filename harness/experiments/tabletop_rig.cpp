@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "meshes/procedural/household_objects.hpp"
-#include "meshes/procedural/primitives.hpp"
+#include "procedural/household_objects.hpp"
+#include "render/mesh/primitives.hpp"
 #include "render/scene/scene_spec.hpp"
 
 namespace kinsim::cli {

@@ -19,7 +19,7 @@
 
 namespace kinsim::cli {
 
-/// An object on the table: generator name (meshes/procedural household objects), seed, and
+/// An object on the table: generator name (procedural/ household objects), seed, and
 /// where it stands in the table's frame (x away from the camera's start, y left, on the top).
 struct TableItem {
   std::string name;

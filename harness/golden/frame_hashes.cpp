@@ -9,8 +9,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dataset/dataset_spec.hpp"
 #include "harness/golden/golden_case.hpp"
-#include "render/dataset/dataset_spec.hpp"
 #include "render/scene/scene_spec.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 #include "render/sequence/sequence_writer.hpp"

@@ -11,9 +11,9 @@
 #include <stdexcept>
 
 #include "common/stopwatch.hpp"
-#include "harness/usage.hpp"
 #include "harness/golden/golden_case.hpp"
 #include "harness/golden/golden_run.hpp"
+#include "harness/usage.hpp"
 #include "render/io/atomic_file.hpp"
 
 #ifndef KINSIM_VERSION

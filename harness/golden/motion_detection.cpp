@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "harness/golden/golden_case.hpp"
-#include "harness/validation/motion_validation.hpp"
 #include "harness/scene_overrides.hpp"
+#include "harness/validation/motion_validation.hpp"
 
 namespace kinsim::cli {
 

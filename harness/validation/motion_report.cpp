@@ -9,11 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/usage.hpp"
 #include "harness/motion_run_options.hpp"
 #include "harness/pictures/motion_pictures.hpp"
-#include "harness/validation/motion_validation.hpp"
 #include "harness/scene_overrides.hpp"
+#include "harness/usage.hpp"
+#include "harness/validation/motion_validation.hpp"
 #include "render/io/atomic_file.hpp"
 #include "render/io/png_io.hpp"
 

@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "common/stopwatch.hpp"
+#include "harness/pictures/svg_plot.hpp"
 #include "harness/usage.hpp"
 #include "harness/validation/noise_validation.hpp"
-#include "harness/pictures/svg_plot.hpp"
 #include "render/io/atomic_file.hpp"
 #include "render/io/png_io.hpp"
 #include "render/io/preview.hpp"

@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "render/frame/frame.hpp"
-#include "render/frame/point_set.hpp"
+#include "render/mesh/point_set.hpp"
 
 namespace kinsim {
 

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "render/frame/point_set.hpp"
+#include "render/mesh/point_set.hpp"
 
 namespace kinsim {
 

@@ -4,8 +4,8 @@
 
 #include <cstdint>
 
-#include "render/frame/point_set.hpp"
 #include "render/mesh/model.hpp"
+#include "render/mesh/point_set.hpp"
 
 namespace kinsim {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <map>
 
-#include "meshes/procedural/primitives.hpp"
 #include "render/mesh/mesh_import.hpp"
+#include "render/mesh/primitives.hpp"
 
 namespace kinsim {
 

@@ -1,13 +1,13 @@
 /// Dataset specs: Caran's protocol by default, every bad value named with file and line; the
 /// plan's order, keys and shards.
 
-#include "render/dataset/dataset_spec.hpp"
+#include "dataset/dataset_spec.hpp"
 
 #include <set>
 
 #include <gtest/gtest.h>
 
-#include "render/dataset/dataset_plan.hpp"
+#include "dataset/dataset_plan.hpp"
 #include "render/scene/scene_spec.hpp"
 
 namespace kinsim {

@@ -1,6 +1,6 @@
 /// The training instances' seed selection (harness/experiments/shapes/shape_coverage.cpp, in
-/// kinsim::harness): the chosen instances reach the ends of the generator's size and proportion ranges
-/// that the pool holds, which the first seeds alone do not.
+/// kinsim::harness): the chosen instances reach the ends of the generator's size and proportion
+/// ranges that the pool holds, which the first seeds alone do not.
 
 #include <gtest/gtest.h>
 

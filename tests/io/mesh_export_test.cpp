@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "meshes/procedural/procedural_model.hpp"
+#include "procedural/procedural_model.hpp"
 #include "render/mesh/mesh_import.hpp"
 #include "tests/support/scratch_dir.hpp"
 

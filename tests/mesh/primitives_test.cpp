@@ -1,4 +1,4 @@
-#include "meshes/procedural/primitives.hpp"
+#include "render/mesh/primitives.hpp"
 
 #include <cmath>
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "meshes/procedural/primitives.hpp"
+#include "render/mesh/primitives.hpp"
 
 namespace kinsim {
 namespace {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs kinsim into a scratch prefix, builds examples/ against it with find_package(kinsim),
-# and runs the example: the exported CMake package works for other projects.
+# and runs the examples: the exported CMake package works for other projects.
 set -euo pipefail
 build_dir=$1
 source_dir=$2
@@ -12,4 +12,5 @@ cmake -S "$source_dir/examples" -B "$scratch/build" -DCMAKE_BUILD_TYPE=Release \
 cmake --build "$scratch/build" -j 2 >/dev/null
 "$scratch/build/render_one_frame" "$scratch/frame.pcd"
 head -c 200 "$scratch/frame.pcd" | grep -q "WIDTH 640"
+"$scratch/build/one_generated_model" 7 | grep -q "triangles"
 echo "installed package OK"

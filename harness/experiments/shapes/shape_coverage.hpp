@@ -1,12 +1,12 @@
 #pragma once
 /// Which instances of a shape class a training set holds: seeds chosen so the set spans the
-/// generator's sizes and proportions (meshes/procedural/shape_classes.hpp) rather than as many
+/// generator's sizes and proportions (procedural/shape_classes.hpp) rather than as many
 /// independent draws, which need not reach the ends of the ranges.
 
 #include <cstdint>
 #include <vector>
 
-#include "meshes/procedural/shape_classes.hpp"
+#include "procedural/shape_classes.hpp"
 
 namespace kinsim::cli {
 

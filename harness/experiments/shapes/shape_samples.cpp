@@ -3,10 +3,10 @@
 #include "common/parallel.hpp"
 #include "core/motion/motion_normals.hpp"
 #include "core/search/organized_search.hpp"
+#include "dataset/model_stage.hpp"
+#include "harness/experiments/shapes/shape_truth.hpp"
 #include "harness/frame_cloud.hpp"
 #include "harness/motion_run_options.hpp"
-#include "harness/experiments/shapes/shape_truth.hpp"
-#include "render/dataset/model_stage.hpp"
 #include "render/noise/counter_rng.hpp"
 #include "render/noise/noise_model.hpp"
 

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "meshes/procedural/shape_classes.hpp"
+#include "procedural/shape_classes.hpp"
 #include "recognition/online/online_pipeline.hpp"
 #include "recognition/svm/feature_rows.hpp"
 #include "render/sensor/sensor_model.hpp"

@@ -25,7 +25,7 @@
 
 #include <Eigen/Geometry>
 
-#include "meshes/procedural/shape_classes.hpp"
+#include "procedural/shape_classes.hpp"
 #include "render/frame/frame.hpp"
 
 namespace kinsim::cli {

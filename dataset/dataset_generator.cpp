@@ -1,4 +1,4 @@
-#include "render/dataset/dataset_generator.hpp"
+#include "dataset/dataset_generator.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -16,8 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/parallel.hpp"
-#include "render/dataset/dataset_manifest.hpp"
-#include "render/dataset/model_stage.hpp"
+#include "dataset/dataset_manifest.hpp"
+#include "dataset/model_stage.hpp"
 #include "render/io/atomic_file.hpp"
 #include "render/io/pcd_io.hpp"
 #include "render/io/sha256.hpp"

@@ -1,11 +1,11 @@
-#include "meshes/procedural/furniture_bookshelf.hpp"
+#include "procedural/furniture_bookshelf.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "meshes/procedural/furniture_palette.hpp"
-#include "meshes/procedural/mesh_assembly.hpp"
-#include "meshes/procedural/parameter_draw.hpp"
+#include "procedural/furniture_palette.hpp"
+#include "procedural/mesh_assembly.hpp"
+#include "procedural/parameter_draw.hpp"
 
 namespace kinsim::procedural {
 

@@ -1,8 +1,8 @@
-#include "render/dataset/room_layout.hpp"
+#include "dataset/room_layout.hpp"
 
 #include <cmath>
 
-#include "meshes/procedural/procedural_model.hpp"
+#include "procedural/procedural_model.hpp"
 #include "render/scene/world.hpp"
 
 namespace kinsim {

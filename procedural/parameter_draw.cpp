@@ -1,4 +1,4 @@
-#include "meshes/procedural/parameter_draw.hpp"
+#include "procedural/parameter_draw.hpp"
 
 namespace kinsim::procedural {
 

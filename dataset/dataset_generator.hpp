@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <functional>
 
-#include "render/dataset/dataset_plan.hpp"
-#include "render/dataset/dataset_spec.hpp"
+#include "dataset/dataset_plan.hpp"
+#include "dataset/dataset_spec.hpp"
 
 namespace kinsim {
 

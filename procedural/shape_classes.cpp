@@ -1,9 +1,9 @@
-#include "meshes/procedural/shape_classes.hpp"
+#include "procedural/shape_classes.hpp"
 
-#include "meshes/procedural/furniture_palette.hpp"
-#include "meshes/procedural/mesh_assembly.hpp"
-#include "meshes/procedural/parameter_draw.hpp"
-#include "meshes/procedural/primitives.hpp"
+#include "procedural/furniture_palette.hpp"
+#include "procedural/mesh_assembly.hpp"
+#include "procedural/parameter_draw.hpp"
+#include "render/mesh/primitives.hpp"
 
 namespace kinsim::procedural {
 

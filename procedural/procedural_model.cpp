@@ -1,12 +1,12 @@
-#include "meshes/procedural/procedural_model.hpp"
+#include "procedural/procedural_model.hpp"
 
 #include <stdexcept>
 
-#include "meshes/procedural/furniture_bookshelf.hpp"
-#include "meshes/procedural/furniture_chair.hpp"
-#include "meshes/procedural/furniture_table.hpp"
-#include "meshes/procedural/household_objects.hpp"
-#include "meshes/procedural/shape_classes.hpp"
+#include "procedural/furniture_bookshelf.hpp"
+#include "procedural/furniture_chair.hpp"
+#include "procedural/furniture_table.hpp"
+#include "procedural/household_objects.hpp"
+#include "procedural/shape_classes.hpp"
 
 namespace kinsim::procedural {
 

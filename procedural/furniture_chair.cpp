@@ -1,10 +1,10 @@
-#include "meshes/procedural/furniture_chair.hpp"
+#include "procedural/furniture_chair.hpp"
 
 #include <cmath>
 
-#include "meshes/procedural/furniture_palette.hpp"
-#include "meshes/procedural/mesh_assembly.hpp"
-#include "meshes/procedural/parameter_draw.hpp"
+#include "procedural/furniture_palette.hpp"
+#include "procedural/mesh_assembly.hpp"
+#include "procedural/parameter_draw.hpp"
 
 namespace kinsim::procedural {
 

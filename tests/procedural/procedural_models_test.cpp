@@ -1,7 +1,7 @@
 /// The seeded generators: deterministic, plausible real dimensions, every part style reachable,
 /// and closed outward-wound surfaces.
 
-#include "meshes/procedural/procedural_model.hpp"
+#include "procedural/procedural_model.hpp"
 
 #include <map>
 #include <set>
@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "meshes/procedural/furniture_bookshelf.hpp"
-#include "meshes/procedural/furniture_chair.hpp"
-#include "meshes/procedural/furniture_table.hpp"
-#include "meshes/procedural/primitives.hpp"
+#include "procedural/furniture_bookshelf.hpp"
+#include "procedural/furniture_chair.hpp"
+#include "procedural/furniture_table.hpp"
+#include "render/mesh/primitives.hpp"
 
 namespace kinsim::procedural {
 namespace {

@@ -7,8 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "meshes/procedural/procedural_model.hpp"
-#include "render/dataset/dataset_spec.hpp"
+#include "dataset/dataset_spec.hpp"
+#include "procedural/procedural_model.hpp"
 #include "render/scene/yaml_reader.hpp"
 
 namespace kinsim {

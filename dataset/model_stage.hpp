@@ -7,9 +7,9 @@
 
 #include <Eigen/Geometry>
 
+#include "dataset/dataset_plan.hpp"
+#include "dataset/room_layout.hpp"
 #include "render/cast/caster.hpp"
-#include "render/dataset/dataset_plan.hpp"
-#include "render/dataset/room_layout.hpp"
 #include "render/frame/frame.hpp"
 #include "render/noise/noise_model.hpp"
 #include "render/scene/world.hpp"

@@ -1,4 +1,4 @@
-#include "render/dataset/dataset_manifest.hpp"
+#include "dataset/dataset_manifest.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,11 +1,11 @@
-#include "render/dataset/dataset_plan.hpp"
+#include "dataset/dataset_plan.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 
-#include "meshes/procedural/procedural_model.hpp"
+#include "procedural/procedural_model.hpp"
 #include "render/mesh/mesh_import.hpp"
 #include "render/scene/scene_spec.hpp"
 

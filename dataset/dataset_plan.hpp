@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "render/dataset/dataset_spec.hpp"
+#include "dataset/dataset_spec.hpp"
 #include "render/mesh/model.hpp"
 
 namespace kinsim {

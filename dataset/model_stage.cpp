@@ -1,8 +1,8 @@
-#include "render/dataset/model_stage.hpp"
+#include "dataset/model_stage.hpp"
 
 #include <cmath>
 
-#include "meshes/procedural/primitives.hpp"
+#include "render/mesh/primitives.hpp"
 
 namespace kinsim {
 

@@ -1,6 +1,6 @@
-#include "meshes/procedural/mesh_assembly.hpp"
+#include "procedural/mesh_assembly.hpp"
 
-#include "meshes/procedural/primitives.hpp"
+#include "render/mesh/primitives.hpp"
 
 namespace kinsim::procedural {
 

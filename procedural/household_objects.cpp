@@ -1,14 +1,14 @@
-#include "meshes/procedural/household_objects.hpp"
+#include "procedural/household_objects.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "meshes/procedural/furniture_palette.hpp"
-#include "meshes/procedural/mesh_assembly.hpp"
-#include "meshes/procedural/parameter_draw.hpp"
-#include "meshes/procedural/primitives.hpp"
+#include "procedural/furniture_palette.hpp"
+#include "procedural/mesh_assembly.hpp"
+#include "procedural/parameter_draw.hpp"
+#include "render/mesh/primitives.hpp"
 
 namespace kinsim::procedural {
 

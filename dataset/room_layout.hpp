@@ -10,8 +10,8 @@
 
 #include <Eigen/Geometry>
 
-#include "render/dataset/dataset_plan.hpp"
-#include "render/dataset/dataset_spec.hpp"
+#include "dataset/dataset_plan.hpp"
+#include "dataset/dataset_spec.hpp"
 
 namespace kinsim {
 
