@@ -1,8 +1,9 @@
 # kinsim::harness — what the kinsim command runs, as a library in rooms: benchmarks (bench/),
 # golden checks (golden/, one file per case family, named as its JSON), the experiments
 # (experiments/, their shape toolkit in experiments/shapes/), the noise and motion validations
-# (validation/) and the pictures they draw (pictures/). No CLI11 here: the command line binds
-# these functions' plain option structs in apps/kinsim/.
+# (validation/), the pictures they draw (pictures/) and the runs of the file-in, file-out
+# subcommands (tools/). No CLI11 here: the command line binds these functions' plain option
+# structs in apps/kinsim/.
 file(GLOB KINSIM_HARNESS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp
@@ -10,7 +11,8 @@ file(GLOB KINSIM_HARNESS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/experiments/shapes/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/pictures/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/pictures/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
 add_library(kinsim_harness STATIC ${KINSIM_HARNESS_SOURCES})
 add_library(kinsim::harness ALIAS kinsim_harness)
 target_compile_definitions(kinsim_harness PRIVATE KINSIM_VERSION="${PROJECT_VERSION}"

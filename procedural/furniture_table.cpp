@@ -3,15 +3,12 @@
 #include <cmath>
 #include <vector>
 
+#include "common/numbers.hpp"
 #include "procedural/furniture_palette.hpp"
 #include "procedural/mesh_assembly.hpp"
 #include "procedural/parameter_draw.hpp"
 
 namespace kinsim::procedural {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 TableParams draw_table(std::uint64_t seed) {
   ParameterDraw d("table", seed);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/numbers.hpp"
 #include "procedural/furniture_palette.hpp"
 #include "procedural/mesh_assembly.hpp"
 #include "procedural/parameter_draw.hpp"
@@ -14,7 +15,6 @@ namespace kinsim::procedural {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using Profile = std::vector<Eigen::Vector2d>;
 
 /// A quarter turn from (r0, z0) to (r1, z1), bulging outwards: a bowl's or a shoulder's curve.

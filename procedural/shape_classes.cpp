@@ -1,5 +1,6 @@
 #include "procedural/shape_classes.hpp"
 
+#include "common/numbers.hpp"
 #include "procedural/furniture_palette.hpp"
 #include "procedural/mesh_assembly.hpp"
 #include "procedural/parameter_draw.hpp"
@@ -8,7 +9,6 @@
 namespace kinsim::procedural {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kPlate = 0.01;  ///< m, thickness of the planar shapes
 
 struct NamedShape {

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/numbers.hpp"
 #include "common/parallel.hpp"
 #include "common/simd.hpp"
 #include "core/motion/connected_regions.hpp"
@@ -15,7 +16,7 @@ namespace {
 
 /// Rows per task: a VGA frame splits into a few dozen tasks, enough to balance two cores.
 constexpr std::size_t kRowGrain = 16;
-constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
+constexpr double kRadiansPerDegree = kPi / 180.0;
 
 /// The per-pixel test, branch-free so that it vectorizes: for one row, the flags each pixel
 /// gets from its own depths and normals. `p` and `c` are the rows' x y z triples; `np`, `nc`

@@ -8,13 +8,13 @@
 #include <cmath>
 #include <limits>
 
+#include "common/numbers.hpp"
 #include "common/simd.hpp"
 
 namespace kinsim::core {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSqrt3 = 1.73205080756887729353;
 constexpr double kTanPi12 = 0.26794919243112270647;  ///< tan(π/12) = 2 − √3
 constexpr double kTiny = std::numeric_limits<double>::min();

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "common/numbers.hpp"
 #include "harness/experiments/experiment.hpp"
 #include "harness/experiments/tabletop_rig.hpp"
 #include "harness/pictures/svg_plot.hpp"
@@ -23,7 +24,6 @@ namespace kinsim::cli {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 const std::vector<std::string> kClasses = {"mug", "bowl", "box", "can", "bottle"};
 const std::vector<std::string> kDistractors = {"ball", "funnel", "ring"};

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/numbers.hpp"
 #include "procedural/household_objects.hpp"
 #include "render/mesh/primitives.hpp"
 #include "render/scene/scene_spec.hpp"
@@ -56,7 +57,7 @@ TableRig::TableRig(const std::vector<TableItem>& items, int threads, const Senso
                            Eigen::Isometry3d::Identity(), {140, 130, 120}));
   Eigen::Isometry3d wall = Eigen::Isometry3d::Identity();
   wall.translate(Eigen::Vector3d(2.6, 0, 1.5));
-  wall.rotate(Eigen::AngleAxisd(-0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitY()));
+  wall.rotate(Eigen::AngleAxisd(-0.5 * kPi, Eigen::Vector3d::UnitY()));
   objects.push_back(
       object("wall", "wall", mesh_model(primitives::plane(3, 8), "wall"), wall, {220, 220, 210}));
   Eigen::Isometry3d top = Eigen::Isometry3d::Identity();

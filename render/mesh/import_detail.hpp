@@ -11,11 +11,10 @@
 
 #include <Eigen/Geometry>
 
+#include "common/numbers.hpp"
 #include "render/mesh/model.hpp"
 
 namespace kinsim::mesh_import_detail {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Library messages span lines; MeshError and warnings promise one line each.
 std::string one_line(const std::string& text);

@@ -1,4 +1,5 @@
 #include "render/mesh/primitives.hpp"
+#include "common/numbers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,6 @@
 namespace kinsim::primitives {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMinSegments = 12;
 constexpr int kMaxSegments = 512;
 
