@@ -64,21 +64,27 @@ std::uint32_t decode_bits(const char* p) {
 /// Where each field the core uses lives, or -1.
 struct Layout {
   int x = -1, y = -1, z = -1, rgb = -1, nx = -1, ny = -1, nz = -1, curvature = -1, label = -1;
+  bool normals() const { return nx >= 0 && ny >= 0 && nz >= 0; }
 };
 
-}  // namespace
-
-PcdCloud read_pcd(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-
+/// The header's fields and sizes, and where the data starts.
+struct PcdHeader {
   std::vector<Field> fields;
-  PcdCloud cloud;
+  int width = 0, height = 0;
   long long points = -1;
-  std::string data;
+  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
+  std::string data;                    ///< ascii, binary or binary_compressed
+  std::size_t body = 0;                ///< offset of the first data byte
+  std::size_t record = 0, tokens = 0;  ///< bytes of a binary record, tokens of an ascii one
+  Layout at;
+};
+
+/// The lines up to DATA; throws for a header without one or with mismatched field lists.
+PcdHeader parse_header(const std::string& path, const std::string& bytes) {
+  PcdHeader h;
+  std::vector<Field>& fields = h.fields;
   std::size_t pos = 0;
-  while (data.empty()) {
+  while (h.data.empty()) {
     const std::size_t eol = bytes.find('\n', pos);
     if (eol == std::string::npos) fail(path, "header has no DATA line");
     std::istringstream line(bytes.substr(pos, eol - pos));
@@ -98,34 +104,38 @@ PcdCloud read_pcd(const std::string& path) {
         if (key == "COUNT") fields[i].count = std::atoi(values[i].c_str());
       }
     } else if (key == "WIDTH" && !values.empty()) {
-      cloud.width = std::atoi(values[0].c_str());
+      h.width = std::atoi(values[0].c_str());
     } else if (key == "HEIGHT" && !values.empty()) {
-      cloud.height = std::atoi(values[0].c_str());
+      h.height = std::atoi(values[0].c_str());
     } else if (key == "POINTS" && !values.empty()) {
-      points = std::atoll(values[0].c_str());
+      h.points = std::atoll(values[0].c_str());
     } else if (key == "VIEWPOINT" && values.size() >= 3) {
-      for (int k = 0; k < 3; ++k) cloud.viewpoint[k] = std::strtof(values[k].c_str(), nullptr);
+      for (int k = 0; k < 3; ++k) h.viewpoint[k] = std::strtof(values[k].c_str(), nullptr);
     } else if (key == "DATA") {
-      data = values.empty() ? std::string("?") : values[0];
+      h.data = values.empty() ? std::string("?") : values[0];
     }
   }
-  if (cloud.height <= 0) cloud.height = 1;
-  if (cloud.width <= 0 || points != (long long)cloud.width * cloud.height)
+  h.body = pos;
+  if (h.height <= 0) h.height = 1;
+  if (h.width <= 0 || h.points != (long long)h.width * h.height)
     fail(path, "WIDTH x HEIGHT does not match POINTS");
+  return h;
+}
 
-  Layout at;
-  std::size_t record = 0, tokens = 0;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    Field& f = fields[i];
+/// Each field's place in a record, and which fields the core reads.
+void lay_out(const std::string& path, PcdHeader& h) {
+  Layout& at = h.at;
+  for (std::size_t i = 0; i < h.fields.size(); ++i) {
+    Field& f = h.fields[i];
     const bool sized = (f.type == 'F' && (f.size == 4 || f.size == 8)) ||
                        ((f.type == 'U' || f.type == 'I') &&
                         (f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8));
     if (!sized || f.count < 1)
       fail(path, "field " + f.name + " has an unsupported SIZE/TYPE/COUNT");
-    f.offset = record;
-    f.column = tokens;
-    record += std::size_t(f.size) * f.count;
-    tokens += f.count;
+    f.offset = h.record;
+    f.column = h.tokens;
+    h.record += std::size_t(f.size) * f.count;
+    h.tokens += f.count;
     const int id = int(i);
     if (f.name == "x") at.x = id;
     if (f.name == "y") at.y = id;
@@ -138,77 +148,114 @@ PcdCloud read_pcd(const std::string& path) {
     if (f.name == "label") at.label = id;
   }
   if (at.x < 0 || at.y < 0 || at.z < 0) fail(path, "fields x y z are required");
-  const bool has_normals = at.nx >= 0 && at.ny >= 0 && at.nz >= 0;
+}
 
-  const std::size_t n = std::size_t(points);
-  cloud.points.resize(n);
-  if (at.rgb >= 0) cloud.rgb.resize(n);
-  if (has_normals) cloud.normals.resize(n);
-  if (at.curvature >= 0) cloud.curvature.resize(n);
-  if (at.label >= 0) cloud.labels.resize(n);
-
-  /// Every encoding reduces to "element e of field f of point i" as bytes or a token.
-  auto fill = [&](auto&& value, auto&& bits) {
-    for (std::size_t i = 0; i < n; ++i) {
-      cloud.points[i] =
-          Eigen::Vector3f(float(value(i, at.x)), float(value(i, at.y)), float(value(i, at.z)));
-      if (at.rgb >= 0) cloud.rgb[i] = bits(i, at.rgb);
-      if (has_normals)
-        cloud.normals[i] =
-            Eigen::Vector3f(float(value(i, at.nx)), float(value(i, at.ny)), float(value(i, at.nz)));
-      if (at.curvature >= 0) cloud.curvature[i] = float(value(i, at.curvature));
-      if (at.label >= 0) cloud.labels[i] = std::uint32_t(value(i, at.label));
-    }
-  };
-
-  if (data == "ascii") {
-    std::vector<std::string> token(n * tokens);
-    std::istringstream body(bytes.substr(pos));
-    for (auto& t : token)
-      if (!(body >> t)) fail(path, "ascii data ends before POINTS points");
-    auto text = [&](std::size_t i, int f) -> const std::string& {
-      return token[i * tokens + fields[f].column];
-    };
-    fill([&](std::size_t i, int f) { return std::strtod(text(i, f).c_str(), nullptr); },
-         [&](std::size_t i, int f) {
-           /// PCL writes rgb as the float with the packed bits, rgba as an unsigned integer.
-           const std::string& t = text(i, f);
-           if (fields[f].type == 'F') {
-             const float v = std::strtof(t.c_str(), nullptr);
-             std::uint32_t b;
-             std::memcpy(&b, &v, 4);
-             return b;
-           }
-           return std::uint32_t(std::strtoull(t.c_str(), nullptr, 10));
-         });
-  } else if (data == "binary") {
-    if (bytes.size() - pos < n * record) fail(path, "binary data ends before POINTS points");
-    const char* base = bytes.data() + pos;
-    fill([&](std::size_t i,
-             int f) { return decode(base + i * record + fields[f].offset, fields[f]); },
-         [&](std::size_t i, int f) { return decode_bits(base + i * record + fields[f].offset); });
-  } else if (data == "binary_compressed") {
-    if (bytes.size() - pos < 8) fail(path, "binary_compressed data has no size header");
-    const std::uint32_t packed = decode_bits(bytes.data() + pos);
-    const std::uint32_t unpacked = decode_bits(bytes.data() + pos + 4);
-    if (bytes.size() - pos - 8 < packed) fail(path, "binary_compressed data is truncated");
-    if (unpacked != n * record) fail(path, "binary_compressed size does not match the fields");
-    std::vector<char> plain;
-    try {
-      plain = lzf_decompress(bytes.data() + pos + 8, packed, unpacked);
-    } catch (const std::exception& e) {
-      fail(path, e.what());
-    }
-    /// Field-major: all points' values of the first field, then of the second, ...
-    auto at_byte = [&](std::size_t i, int f) {
-      return plain.data() + fields[f].offset * n +
-             i * std::size_t(fields[f].size) * fields[f].count;
-    };
-    fill([&](std::size_t i, int f) { return decode(at_byte(i, f), fields[f]); },
-         [&](std::size_t i, int f) { return decode_bits(at_byte(i, f)); });
-  } else {
-    fail(path, "unknown DATA encoding '" + data + "'");
+/// Every encoding reduces to "element e of field f of point i" as a value or as bits.
+template <class Value, class Bits>
+void fill(PcdCloud& cloud, const Layout& at, std::size_t n, Value&& value, Bits&& bits) {
+  const bool has_normals = at.normals();
+  for (std::size_t i = 0; i < n; ++i) {
+    cloud.points[i] =
+        Eigen::Vector3f(float(value(i, at.x)), float(value(i, at.y)), float(value(i, at.z)));
+    if (at.rgb >= 0) cloud.rgb[i] = bits(i, at.rgb);
+    if (has_normals)
+      cloud.normals[i] =
+          Eigen::Vector3f(float(value(i, at.nx)), float(value(i, at.ny)), float(value(i, at.nz)));
+    if (at.curvature >= 0) cloud.curvature[i] = float(value(i, at.curvature));
+    if (at.label >= 0) cloud.labels[i] = std::uint32_t(value(i, at.label));
   }
+}
+
+void decode_ascii(const std::string& path, const std::string& bytes, const PcdHeader& h,
+                  std::size_t n, PcdCloud& cloud) {
+  const std::vector<Field>& fields = h.fields;
+  std::vector<std::string> token(n * h.tokens);
+  std::istringstream body(bytes.substr(h.body));
+  for (auto& t : token)
+    if (!(body >> t)) fail(path, "ascii data ends before POINTS points");
+  auto text = [&](std::size_t i, int f) -> const std::string& {
+    return token[i * h.tokens + fields[f].column];
+  };
+  fill(
+      cloud, h.at, n,
+      [&](std::size_t i, int f) { return std::strtod(text(i, f).c_str(), nullptr); },
+      [&](std::size_t i, int f) {
+        /// PCL writes rgb as the float with the packed bits, rgba as an unsigned integer.
+        const std::string& t = text(i, f);
+        if (fields[f].type == 'F') {
+          const float v = std::strtof(t.c_str(), nullptr);
+          std::uint32_t b;
+          std::memcpy(&b, &v, 4);
+          return b;
+        }
+        return std::uint32_t(std::strtoull(t.c_str(), nullptr, 10));
+      });
+}
+
+void decode_binary(const std::string& path, const std::string& bytes, const PcdHeader& h,
+                   std::size_t n, PcdCloud& cloud) {
+  const std::vector<Field>& fields = h.fields;
+  const std::size_t record = h.record;
+  if (bytes.size() - h.body < n * record) fail(path, "binary data ends before POINTS points");
+  const char* base = bytes.data() + h.body;
+  fill(
+      cloud, h.at, n,
+      [&](std::size_t i, int f) { return decode(base + i * record + fields[f].offset, fields[f]); },
+      [&](std::size_t i, int f) { return decode_bits(base + i * record + fields[f].offset); });
+}
+
+void decode_binary_compressed(const std::string& path, const std::string& bytes, const PcdHeader& h,
+                              std::size_t n, PcdCloud& cloud) {
+  const std::vector<Field>& fields = h.fields;
+  const std::size_t pos = h.body;
+  if (bytes.size() - pos < 8) fail(path, "binary_compressed data has no size header");
+  const std::uint32_t packed = decode_bits(bytes.data() + pos);
+  const std::uint32_t unpacked = decode_bits(bytes.data() + pos + 4);
+  if (bytes.size() - pos - 8 < packed) fail(path, "binary_compressed data is truncated");
+  if (unpacked != n * h.record) fail(path, "binary_compressed size does not match the fields");
+  std::vector<char> plain;
+  try {
+    plain = lzf_decompress(bytes.data() + pos + 8, packed, unpacked);
+  } catch (const std::exception& e) {
+    fail(path, e.what());
+  }
+  /// Field-major: all points' values of the first field, then of the second, ...
+  auto at_byte = [&](std::size_t i, int f) {
+    return plain.data() + fields[f].offset * n + i * std::size_t(fields[f].size) * fields[f].count;
+  };
+  fill(
+      cloud, h.at, n, [&](std::size_t i, int f) { return decode(at_byte(i, f), fields[f]); },
+      [&](std::size_t i, int f) { return decode_bits(at_byte(i, f)); });
+}
+
+}  // namespace
+
+PcdCloud read_pcd(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open file");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+
+  PcdHeader h = parse_header(path, bytes);
+  lay_out(path, h);
+  PcdCloud cloud;
+  cloud.width = h.width;
+  cloud.height = h.height;
+  cloud.viewpoint = h.viewpoint;
+  const std::size_t n = std::size_t(h.points);
+  cloud.points.resize(n);
+  if (h.at.rgb >= 0) cloud.rgb.resize(n);
+  if (h.at.normals()) cloud.normals.resize(n);
+  if (h.at.curvature >= 0) cloud.curvature.resize(n);
+  if (h.at.label >= 0) cloud.labels.resize(n);
+
+  if (h.data == "ascii")
+    decode_ascii(path, bytes, h, n, cloud);
+  else if (h.data == "binary")
+    decode_binary(path, bytes, h, n, cloud);
+  else if (h.data == "binary_compressed")
+    decode_binary_compressed(path, bytes, h, n, cloud);
+  else
+    fail(path, "unknown DATA encoding '" + h.data + "'");
   return cloud;
 }
 
