@@ -18,7 +18,7 @@
 #include "common/parallel.hpp"
 #include "dataset/dataset_manifest.hpp"
 #include "dataset/model_stage.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "render/io/pcd_io.hpp"
 #include "render/io/sha256.hpp"
 #include "render/noise/noise_config_json.hpp"

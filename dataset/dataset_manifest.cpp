@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/parallel.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "render/io/sha256.hpp"
 
 namespace kinsim {

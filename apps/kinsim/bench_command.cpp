@@ -7,7 +7,7 @@
 #include "apps/kinsim/commands.hpp"
 #include "harness/bench/bench.hpp"
 #include "harness/bench/bench_suite.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace kinsim::cli {
 

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
+#include "common/pcd_header.hpp"
 #include "core/search/organized_search.hpp"
 
 namespace kinsim::core {
@@ -273,16 +275,10 @@ OrganizedCloud to_organized_cloud(const PcdCloud& pcd) {
 void write_point_normal_pcd(const std::string& path, int width, int height,
                             const std::vector<Eigen::Vector3f>& points, const NormalCloud& normals,
                             const Eigen::Vector3f& viewpoint) {
-  /// The header as PCL's generateHeader formats it (classic locale, default float format).
-  std::ostringstream header;
-  header.imbue(std::locale::classic());
-  header << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n"
-            "FIELDS x y z normal_x normal_y normal_z curvature\n"
-            "SIZE 4 4 4 4 4 4 4\nTYPE F F F F F F F\nCOUNT 1 1 1 1 1 1 1\n"
-         << "WIDTH " << width << "\nHEIGHT " << height << "\n"
-         << "VIEWPOINT " << viewpoint.x() << " " << viewpoint.y() << " " << viewpoint.z()
-         << " 1 0 0 0\nPOINTS " << points.size() << "\nDATA binary\n";
-  std::string out = header.str();
+  const float view[7] = {viewpoint.x(), viewpoint.y(), viewpoint.z(), 1, 0, 0, 0};
+  std::string out = pcd_binary_header(
+      {{"x"}, {"y"}, {"z"}, {"normal_x"}, {"normal_y"}, {"normal_z"}, {"curvature"}},
+      std::size_t(width), std::size_t(height), points.size(), view);
   const std::size_t start = out.size();
   out.resize(start + points.size() * 28);
   char* p = out.data() + start;
@@ -292,10 +288,7 @@ void write_point_normal_pcd(const std::string& path, int width, int height,
                         normals.curvature[i]};
     std::memcpy(p, v, 28);
   }
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) throw std::runtime_error(path + ": cannot create file");
-  file.write(out.data(), std::streamsize(out.size()));
-  if (!file) throw std::runtime_error(path + ": write failed");
+  write_file_atomic(path, out);
 }
 
 }  // namespace kinsim::core

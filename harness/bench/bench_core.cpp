@@ -22,7 +22,7 @@
 #include "harness/bench/pcl_baseline.hpp"
 #include "harness/pictures/svg_plot.hpp"
 #include "harness/usage.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace kinsim::cli {
 

@@ -9,7 +9,7 @@
 #include "harness/bench/bench_suite.hpp"
 #include "harness/pictures/svg_plot.hpp"
 #include "harness/usage.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace kinsim::cli {
 

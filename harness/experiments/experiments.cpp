@@ -9,7 +9,7 @@
 #include "common/stopwatch.hpp"
 #include "harness/experiments/experiment.hpp"
 #include "harness/usage.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace kinsim::cli {
 

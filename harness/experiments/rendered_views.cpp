@@ -4,7 +4,7 @@
 
 #include "dataset/dataset_generator.hpp"
 #include "harness/progress.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace kinsim::cli {
 

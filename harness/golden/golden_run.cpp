@@ -14,7 +14,7 @@
 #include "harness/golden/golden_case.hpp"
 #include "harness/golden/golden_run.hpp"
 #include "harness/usage.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 #ifndef KINSIM_VERSION
 #define KINSIM_VERSION "0.0.0"

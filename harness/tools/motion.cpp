@@ -16,7 +16,7 @@
 #include "harness/pictures/motion_pictures.hpp"
 #include "harness/tools/cloud_tools.hpp"
 #include "harness/usage.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "render/io/pcd_io.hpp"
 #include "render/io/png_io.hpp"
 

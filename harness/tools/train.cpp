@@ -16,7 +16,7 @@
 #include "harness/tools/model_tools.hpp"
 #include "harness/usage.hpp"
 #include "recognition/global/vfh_recognizer.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace kinsim::cli {
 

@@ -14,7 +14,7 @@
 #include "harness/scene_overrides.hpp"
 #include "harness/usage.hpp"
 #include "harness/validation/motion_validation.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "render/io/png_io.hpp"
 
 namespace kinsim::cli {

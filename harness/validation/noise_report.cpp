@@ -14,7 +14,7 @@
 #include "harness/pictures/svg_plot.hpp"
 #include "harness/usage.hpp"
 #include "harness/validation/noise_validation.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "render/io/png_io.hpp"
 #include "render/io/preview.hpp"
 #include "render/noise/noise_config_json.hpp"

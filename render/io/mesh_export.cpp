@@ -4,7 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace kinsim {
 

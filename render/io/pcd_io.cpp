@@ -6,8 +6,10 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
+#include "common/pcd_header.hpp"
 
 namespace kinsim {
 
@@ -16,36 +18,14 @@ namespace {
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
               "PCD binary data is written in host order, which PCL assumes is little-endian");
 
-/// PCL prints VIEWPOINT through a default std::ostream (precision 6, %g) of float values.
-std::string format_number(float value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", static_cast<double>(value));
-  return text;
-}
-
-std::string viewpoint_line(const Eigen::Isometry3d& viewpoint) {
-  // PCL keeps the viewpoint as float (sensor_origin_, sensor_orientation_).
+/// Header in PCL's exact spelling (common/pcd_header.hpp) so files are byte-identical. PCL
+/// keeps the viewpoint as float (sensor_origin_, sensor_orientation_).
+std::string header(const std::vector<PcdField>& fields, std::size_t width, std::size_t height,
+                   const Eigen::Isometry3d& viewpoint) {
   const Eigen::Vector3f t = viewpoint.translation().cast<float>();
   const Eigen::Quaternionf q = Eigen::Quaterniond(viewpoint.rotation()).cast<float>();
-  return "VIEWPOINT " + format_number(t.x()) + " " + format_number(t.y()) + " " +
-         format_number(t.z()) + " " + format_number(q.w()) + " " + format_number(q.x()) + " " +
-         format_number(q.y()) + " " + format_number(q.z()) + "\n";
-}
-
-/// Header in PCL's exact spelling (PCDWriter::generateHeader) so files are byte-identical.
-/// Every field here is 4 bytes wide with COUNT 1.
-std::string header(const std::string& names, const std::string& types, std::size_t width,
-                   std::size_t height, const Eigen::Isometry3d& viewpoint) {
-  const std::size_t fields = static_cast<std::size_t>(std::count(names.begin(), names.end(), ' '));
-  std::string sizes, counts;
-  for (std::size_t i = 0; i < fields; ++i) {
-    sizes += " 4";
-    counts += " 1";
-  }
-  return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS" + names + "\nSIZE" +
-         sizes + "\nTYPE" + types + "\nCOUNT" + counts + "\nWIDTH " + std::to_string(width) +
-         "\nHEIGHT " + std::to_string(height) + "\n" + viewpoint_line(viewpoint) + "POINTS " +
-         std::to_string(width * height) + "\nDATA binary\n";
+  const float view[7] = {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()};
+  return pcd_binary_header(fields, width, height, width * height, view);
 }
 
 /// PCL's rgba word: b, g, r, a in memory, i.e. a << 24 | r << 16 | g << 8 | b, alpha 255
@@ -76,7 +56,8 @@ void frame_pcd_bytes(const Frame& frame, const Eigen::Isometry3d& viewpoint, std
                              std::to_string(height) + " sensor");
 
   // PointXYZRGBL registers its colour as uint32 "rgba".
-  const std::string head = header(" x y z rgba label", " F F F U U", width, height, viewpoint);
+  const std::string head =
+      header({{"x"}, {"y"}, {"z"}, {"rgba", 'U'}, {"label", 'U'}}, width, height, viewpoint);
   const std::size_t data_start = head.size();
   constexpr std::size_t kRecord = 20;
   // Every byte is overwritten below: a buffer of the right size is reused as it is.
@@ -112,16 +93,12 @@ std::string points_pcd_bytes(const PointSet& points) {
 
   // The layouts of PointXYZ, PointXYZRGB, PointNormal and PointXYZRGBNormal. Their colour is
   // float "rgb", which PCL nevertheless declares as TYPE U.
-  std::string names = " x y z", types = " F F F";
-  if (has_rgb) {
-    names += " rgb";
-    types += " U";
-  }
-  if (has_normals) {
-    names += " normal_x normal_y normal_z curvature";
-    types += " F F F F";
-  }
-  std::string bytes = header(names, types, n, 1, Eigen::Isometry3d::Identity());
+  std::vector<PcdField> fields = {{"x"}, {"y"}, {"z"}};
+  if (has_rgb) fields.push_back({"rgb", 'U'});
+  if (has_normals)
+    for (const char* name : {"normal_x", "normal_y", "normal_z", "curvature"})
+      fields.push_back({name});
+  std::string bytes = header(fields, n, 1, Eigen::Isometry3d::Identity());
   const std::size_t record = 12 + (has_rgb ? 4 : 0) + (has_normals ? 16 : 0);
   const std::size_t data_start = bytes.size();
   bytes.resize(data_start + n * record);

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace kinsim {
 

@@ -12,7 +12,7 @@
 
 #include <png.h>
 
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace kinsim {
 

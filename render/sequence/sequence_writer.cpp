@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/parallel.hpp"
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "render/io/exr_io.hpp"
 #include "render/io/pcd_io.hpp"
 #include "render/io/png_io.hpp"

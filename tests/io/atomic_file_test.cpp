@@ -1,4 +1,4 @@
-#include "render/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 #include <algorithm>
 #include <fstream>
