@@ -2,7 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(KINSIM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data/pcl)
+set(KINSIM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 
 function(kinsim_test_folder name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
@@ -21,8 +21,9 @@ endfunction()
 
 # mesh and io tests link only their own stage, so each stage builds and tests alone.
 kinsim_test_folder(kinsim_mesh_tests mesh kinsim_render_mesh)
-kinsim_test_folder(kinsim_io_tests io kinsim_render_io kinsim_render_mesh)
+kinsim_test_folder(kinsim_io_tests io kinsim_render_io kinsim_render_mesh kinsim::procedural)
 kinsim_test_folder(kinsim_render_tests render kinsim::render embree)
+kinsim_test_folder(kinsim_procedural_tests procedural kinsim::procedural)
 kinsim_test_folder(kinsim_harness_tests harness kinsim::render nlohmann_json::nlohmann_json)
 kinsim_test_folder(kinsim_core_tests core kinsim::core nlohmann_json::nlohmann_json)
 if(TARGET kinsim_core_tests)
@@ -30,16 +31,9 @@ if(TARGET kinsim_core_tests)
 endif()
 if(TARGET kinsim_harness_tests)
   add_dependencies(kinsim_harness_tests kinsim)
-  # The golden comparison rules are plain JSON code: tested in-process.
-  target_sources(kinsim_harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/harness/golden_compare.cpp)
-  # So is the shape classes' per-point ground truth.
-  target_sources(kinsim_harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/harness/shape_truth.cpp)
-  # And the training instances' seed selection.
-  target_sources(kinsim_harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/harness/shape_coverage.cpp)
-  # And validate-real's plane fit and band statistics.
-  target_sources(kinsim_harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/harness/real_frame_plane.cpp
-    ${PROJECT_SOURCE_DIR}/harness/real_validation.cpp)
-  target_link_libraries(kinsim_harness_tests PRIVATE kinsim::core)
+  # The golden comparison rules, the shape classes' per-point ground truth and the training
+  # instances' seed selection are tested in-process, from the harness library.
+  target_link_libraries(kinsim_harness_tests PRIVATE kinsim::harness)
 endif()
 kinsim_test_folder(kinsim_recognition_tests recognition kinsim::recognition
   nlohmann_json::nlohmann_json)
@@ -55,7 +49,7 @@ kinsim_test_folder(kinsim_noise_tests noise kinsim::render)
 if(TARGET kinsim_noise_tests)
   add_dependencies(kinsim_noise_tests kinsim)
 endif()
-kinsim_test_folder(kinsim_dataset_tests dataset kinsim::render nlohmann_json::nlohmann_json)
+kinsim_test_folder(kinsim_dataset_tests dataset kinsim::dataset nlohmann_json::nlohmann_json)
 if(TARGET kinsim_dataset_tests)
   add_dependencies(kinsim_dataset_tests kinsim)
 endif()

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <random>
 
-#include "harness/real_frame_plane.hpp"
-#include "harness/real_validation.hpp"
+#include "harness/validation/real_frame_plane.hpp"
+#include "harness/validation/real_validation.hpp"
 
 namespace {
 
