@@ -86,6 +86,7 @@ struct Worker {
   NoiseModel none{*NoiseConfig::preset("none")};
   NoiseModel kinect{*NoiseConfig::preset("kinect")};
   NoiseModel kinect_fast{*NoiseConfig::preset("kinect-fast")};
+  NoiseModel kinect_white{*NoiseConfig::preset("kinect-white")};
 };
 
 struct SampleFiles {
@@ -149,8 +150,9 @@ std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, cons
       w.stage->camera(s.azimuth_deg, s.distance, spec.views.sensor_height);
   const std::uint64_t seed = sample_seed(spec.seed, s.key);
   const NoiseModel* noise = inst.noise == "kinect"        ? &w.kinect
-                            : inst.noise == "kinect-fast" ? &w.kinect_fast
-                                                          : &w.none;
+                            : inst.noise == "kinect-fast"  ? &w.kinect_fast
+                            : inst.noise == "kinect-white" ? &w.kinect_white
+                                                           : &w.none;
   w.stage->render(sensor, camera, noise, seed, w.frame);
   const Frame& f = w.frame;
 
@@ -249,7 +251,8 @@ std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan
                 {"floor", spec.floor}};
   d["noise"] = {{"none", noise_config_json(*NoiseConfig::preset("none"))},
                 {"kinect", noise_config_json(*NoiseConfig::preset("kinect"))},
-                {"kinect-fast", noise_config_json(*NoiseConfig::preset("kinect-fast"))}};
+                {"kinect-fast", noise_config_json(*NoiseConfig::preset("kinect-fast"))},
+                {"kinect-white", noise_config_json(*NoiseConfig::preset("kinect-white"))}};
   json classes = json::array();
   for (std::size_t c = 0; c < plan.classes.size(); ++c)
     classes.push_back({{"id", c + 1}, {"name", plan.classes[c]}});

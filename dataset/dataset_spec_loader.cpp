@@ -74,7 +74,7 @@ class DatasetSpecParser {
   std::string noise_name(const YAML::Node& node, const std::string& what) {
     const std::string n = in_.string(node, what);
     if (!NoiseConfig::preset(n))
-      in_.fail(node, what + ": expected none, kinect or kinect-fast, got '" + n + "'");
+      in_.fail(node, what + ": expected none, kinect, kinect-fast or kinect-white, got '" + n + "'");
     return n;
   }
 

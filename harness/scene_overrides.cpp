@@ -33,7 +33,7 @@ SceneSpec SceneOverrides::load() const {
     const auto preset = NoiseConfig::preset(noise);
     if (!preset)
       throw UsageError("--noise: unknown noise model '" + noise +
-                       "' (expected none, kinect or kinect-fast)");
+                       "' (expected none, kinect, kinect-fast or kinect-white)");
     spec.noise = *preset;
   }
   if (!noise_profile.empty()) {

@@ -8,7 +8,7 @@ void add_scene_overrides(CLI::App* cmd, SceneOverrides& o) {
   cmd->add_option("--frames", o.frames, "Number of frames (overrides the scene's)");
   cmd->add_option("--seed", o.seed, "Random seed (overrides the scene's)");
   cmd->add_option("--noise", o.noise,
-                  "Noise model: none, kinect or kinect-fast (overrides the scene's)");
+                  "Noise model: none, kinect, kinect-fast or kinect-white (overrides the scene's)");
   cmd->add_option("--noise-profile", o.noise_profile,
                   "Noise profile (YAML, as `kinsim noise fit` writes it; overrides the scene's)");
 }

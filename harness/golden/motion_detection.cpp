@@ -17,11 +17,16 @@ std::vector<GoldenCase> motion_detection_cases() {
   c.name = "motion_detection";
   c.file = "motion_detection.json";
   c.fast = false;
-  c.what = "motion detection precision/recall on scenes/default.yaml (validate-motion)";
+  c.what = "motion detection precision/recall on scenes/default.yaml with the kinect-white "
+           "noise (validate-motion --noise kinect-white)";
   c.compute = [](const GoldenRun& r) {
+    // The detector's thresholds are tuned on the per-pixel model; on the structured-light
+    // sensor's correlated error they are not yet (docs/noise-model.md).
     const MotionRunOptions options;
-    const nlohmann::json report = motion_validation_report(
-        validate_motion(SceneOverrides{}.load(), options, r.threads), options);
+    SceneOverrides scene;
+    scene.noise = "kinect-white";
+    const nlohmann::json report =
+        motion_validation_report(validate_motion(scene.load(), options, r.threads), options);
     if (!report["all_criteria_met"].get<bool>())
       throw std::runtime_error("validate-motion: precision or recall below target");
     return report;

@@ -55,10 +55,7 @@ class Target {
 /// axial noise, no device distortion. (`kinect` itself, the structured-light sensor, is
 /// measured against real frames by `kinsim validate-real`.)
 NoiseConfig kinect() {
-  NoiseConfig c = *NoiseConfig::preset("kinect-fast");
-  c.axial.correlation_px = 1;
-  c.distortion.enabled = false;
-  return c;
+  return *NoiseConfig::preset("kinect-white");
 }
 
 /// Only the axial stage: its sigma is measured without quantization, jitter or dropouts.

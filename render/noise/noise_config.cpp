@@ -12,12 +12,29 @@ std::optional<NoiseConfig> NoiseConfig::preset(std::string_view name) {
     c.model = Model::kKinect;
     return c;
   }
+  if (name == "kinect-white") {
+    // The per-pixel stages with white axial noise and no device distortion: kinsim's Kinect
+    // model before the structured-light sensor, kept so earlier data can be made again byte
+    // for byte, and as the reference the per-stage validation measures.
+    NoiseConfig c;
+    c.model = Model::kKinectFast;
+    c.distortion.enabled = false;
+    c.preset_name = "kinect-white";
+    return c;
+  }
   if (name == "kinect-fast") {
     NoiseConfig c;
     c.model = Model::kKinectFast;
-    // Tuned to the same real-frame statistics as `kinect` (docs/noise-model.md): the 9 px
-    // window of the Kinect's matcher, Nguyen's sigma scaled to the window-averaged error.
-    c.axial.correlation_px = 9;
+    // Tuned to the same real-frame statistics as `kinect` (`kinsim validate-real` on PCL's
+    // OpenNI grabber frame, docs/noise-model.md): deviates averaged over a 13 px window (the
+    // 9 px matching window widened by the IR image's blur); Nguyen's constant term lowered by
+    // the share of the variance the device distortion carries and the quadratic one raised to
+    // the real frame's growth with depth; less lateral jitter, since a window matcher's error
+    // is smooth rather than drawn per pixel.
+    c.axial.correlation_px = 13;
+    c.axial.base = 0.0008;
+    c.axial.quadratic = 0.0026;
+    c.lateral.sigma_px = 0.3;
     return c;
   }
   return std::nullopt;

@@ -153,7 +153,11 @@ struct NoiseConfig {
   /// The profile file the parameters came from (`kinsim noise fit`), empty for a preset.
   std::string profile;
 
-  /// "none", "kinect" or "kinect-fast" (documented defaults); nullopt for an unknown name.
+  /// The preset it came from, where that is not the model's own name (kinect-white).
+  std::string preset_name;
+
+  /// "none", "kinect", "kinect-fast" or "kinect-white" (documented defaults); nullopt for an
+  /// unknown name.
   static std::optional<NoiseConfig> preset(std::string_view name);
   bool enabled() const { return model != Model::kNone; }
   /// Empty when the parameters are usable, else the reason they are not.

@@ -9,6 +9,7 @@ nlohmann::json noise_config_json(const NoiseConfig& c) {
   j["model"] = noise_model_name(c.model);
   if (!c.enabled()) return j;
   if (!c.profile.empty()) j["profile"] = c.profile;
+  if (!c.preset_name.empty()) j["preset"] = c.preset_name;
   j["matching_width"] = c.matching_width;
   j["distortion"] = {{"enabled", c.distortion.enabled},
                      {"amplitude_px", c.distortion.amplitude_px},

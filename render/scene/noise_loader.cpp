@@ -158,7 +158,7 @@ NoiseConfig preset_named(const YAML::Node& node, const YamlReader& in) {
   const std::string model = in.string(node, "noise");
   const auto preset = NoiseConfig::preset(model);
   if (!preset)
-    in.fail(node, "unknown noise model '" + model + "' (expected none, kinect or kinect-fast)");
+    in.fail(node, "unknown noise model '" + model + "' (expected none, kinect, kinect-fast or kinect-white)");
   return *preset;
 }
 
@@ -181,7 +181,7 @@ NoiseConfig parse_noise(const YAML::Node& node, const YamlReader& in,
   } else if (node["model"]) {
     c = preset_named(node["model"], in);
   } else {
-    in.fail(node, "noise needs a model (none, kinect or kinect-fast) or a profile");
+    in.fail(node, "noise needs a model (none, kinect, kinect-fast or kinect-white) or a profile");
   }
   if (node["matching_width"]) {
     const long long w = in.integer(node["matching_width"], "noise.matching_width");

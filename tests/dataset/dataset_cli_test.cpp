@@ -24,7 +24,7 @@ constexpr const char* kSpec =
     "seed: 3\n"
     "views: {azimuths_deg: [0, 90, 180, 270], distances: [2.0]}\n"
     "models:\n"
-    "  - {generator: chair, first_seed: 1, split: test, noise: kinect}\n"
+    "  - {generator: chair, first_seed: 1, split: test, noise: kinect-white}\n"
     "  - {generator: table, first_seed: 2, split: train}\n";
 
 struct Point {
@@ -76,7 +76,7 @@ TEST_F(DatasetCli, SamplesCarryFramesSegmentedObjectsAndLabels) {
     EXPECT_EQ(rec["index"], n);
     const std::string cls = n < 4 ? "chair" : "table";
     EXPECT_EQ(rec["class"], cls);
-    EXPECT_EQ(rec["noise"], n < 4 ? "kinect" : "none");
+    EXPECT_EQ(rec["noise"], n < 4 ? "kinect-white" : "none");
     EXPECT_EQ(rec["view"]["distance"], 2.0);
     ASSERT_EQ(rec["files"].size(), 2u);
     std::string frame_header, object_header;

@@ -72,7 +72,7 @@ TEST(DatasetSpec, BadSpecsNameFileLineAndCause) {
       {"models:\n  - {generator: chair, first_seed: 3}\n  - {generator: chair, first_seed: 3}\n",
        "spec.yaml:3: models[1]: instance chair-3 is already in the dataset"},
       {"sensors: [kinect-xga]\nmodels: [{generator: chair}]\n", "unknown sensor 'kinect-xga'"},
-      {"noise: heavy\nmodels: [{generator: chair}]\n", "noise: expected none, kinect or kinect-fast"},
+      {"noise: heavy\nmodels: [{generator: chair}]\n", "noise: expected none, kinect, kinect-fast or kinect-white"},
       {"models: [{generator: chair}\n", "malformed YAML"},
   };
   for (const Case& c : cases) {

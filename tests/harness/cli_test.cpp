@@ -50,7 +50,7 @@ TEST_F(Cli, VersionAndHelp) {
   const Result rh = kinsim("render --help");
   EXPECT_EQ(rh.code, 0);
   EXPECT_NE(rh.out.find("--threads"), std::string::npos);
-  EXPECT_NE(rh.out.find("none, kinect or kinect-fast"), std::string::npos) << rh.out;  // every model
+  EXPECT_NE(rh.out.find("none, kinect, kinect-fast or kinect-white"), std::string::npos) << rh.out;  // every model
   EXPECT_NE(kinsim("no-such-command").code, 0);
   EXPECT_NE(kinsim("").code, 0);
 }

@@ -25,7 +25,9 @@ TEST(ValidateMotion, TargetsMetAndTheGoldenFiguresReproduced) {
   const fs::path dir =
       fs::temp_directory_path() / ("kinsim_validate_motion_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const std::string cmd = std::string(KINSIM_BINARY) + " validate-motion --threads 2 --out " +
+  // The per-pixel model the detector is tuned on (the golden case runs the same).
+  const std::string cmd = std::string(KINSIM_BINARY) +
+                          " validate-motion --noise kinect-white --threads 2 --out " +
                           dir.string() + " > " + dir.string() + ".log 2>&1";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));

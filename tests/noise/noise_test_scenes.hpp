@@ -58,10 +58,7 @@ inline Frame render(const std::string& yaml, const NoiseConfig& noise, int index
 /// The per-pixel stages with white axial noise and no device distortion: each stage's
 /// closed-form expectation holds alone.
 inline NoiseConfig kinect() {
-  NoiseConfig c = *NoiseConfig::preset("kinect-fast");
-  c.axial.correlation_px = 1;
-  c.distortion.enabled = false;
-  return c;
+  return *NoiseConfig::preset("kinect-white");
 }
 
 /// The structured-light sensor, `noise: kinect`.

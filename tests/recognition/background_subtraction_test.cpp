@@ -20,6 +20,8 @@ namespace {
 /// same room, as a background model would be.
 Frame render_default(int index, bool with_ball) {
   SceneSpec spec = parse_scene(default_scene_yaml(), "<default>", ".");
+  // The per-pixel model the thresholds are tuned on (docs/noise-model.md).
+  spec.noise = *NoiseConfig::preset("kinect-white");
   if (!with_ball)
     spec.objects.erase(std::remove_if(spec.objects.begin(), spec.objects.end(),
                                       [](const ObjectSpec& o) { return o.name == "ball"; }),

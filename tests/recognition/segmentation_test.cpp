@@ -31,7 +31,8 @@ const Tabletop& tabletop() {
   static const Tabletop t = [] {
     Tabletop t;
     SceneSpec spec = load_scene(std::string(KINSIM_SOURCE_DIR) + "/scenes/tabletop.yaml");
-    spec.noise = *NoiseConfig::preset("kinect");
+    // The per-pixel model the clustering tolerances are tuned on (docs/noise-model.md).
+    spec.noise = *NoiseConfig::preset("kinect-white");
     SequenceRenderer renderer(spec, {1, CastStrategy::kInstanced});
     t.frame = renderer.render(0);
     for (const WorldObject& o : renderer.world().objects()) {
