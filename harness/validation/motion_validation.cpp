@@ -65,7 +65,7 @@ MotionValidation validate_motion(SequenceRenderer& renderer, const MotionValidat
   MotionValidation v;
   v.scene = spec.file;
   v.sensor = spec.sensor.name;
-  v.noise = noise_model_name(spec.noise.model);
+  v.noise = noise_name(spec.noise);
   v.frames = spec.frames;
   Frame frames[2];
   core::OrganizedCloud clouds[2];

@@ -103,6 +103,10 @@ const char* noise_model_name(NoiseConfig::Model model) {
   return "none";
 }
 
+std::string noise_name(const NoiseConfig& config) {
+  return config.preset_name.empty() ? noise_model_name(config.model) : config.preset_name;
+}
+
 const char* lateral_method_name(LateralJitterConfig::Method method) {
   return method == LateralJitterConfig::Method::kRecast ? "recast" : "resample";
 }

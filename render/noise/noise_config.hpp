@@ -165,6 +165,8 @@ struct NoiseConfig {
 };
 
 const char* noise_model_name(NoiseConfig::Model model);
+/// The name a user knows the config by: its preset's (kinect-white) or its model's.
+std::string noise_name(const NoiseConfig& config);
 const char* lateral_method_name(LateralJitterConfig::Method method);
 
 }  // namespace kinsim
