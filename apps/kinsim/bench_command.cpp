@@ -1,31 +1,26 @@
 /// kinsim bench SUITE: prints a table, optionally writes JSON.
 
-#include <algorithm>
-#include <cstdio>
 #include <memory>
 
 #include "apps/kinsim/commands.hpp"
-#include "harness/bench/bench.hpp"
-#include "harness/bench/bench_suite.hpp"
-#include "common/atomic_file.hpp"
+#include "harness/bench/bench_run.hpp"
 
 namespace kinsim::cli {
 
 void add_bench_command(CLI::App& app) {
-  auto o = std::make_shared<BenchOptions>();
-  auto core = std::make_shared<CoreBenchOptions>();
-  auto suite = std::make_shared<std::string>("render");
-  auto all = std::make_shared<BenchAllOptions>();
-  auto out = std::make_shared<std::string>("out/bench");
+  auto r = std::make_shared<BenchRunOptions>();
+  BenchOptions* o = &r->bench;
+  CoreBenchOptions* core = &r->core;
+  BenchAllOptions* all = &r->all;
   CLI::App* cmd =
       app.add_subcommand("bench", "Benchmarks (medians; ratios measured in the same run)");
-  cmd->add_option("suite", *suite,
+  cmd->add_option("suite", r->suite,
                   "Suite: render (the virtual Kinect), core (vs PCL 1.13; motion detection "
                   "included), motion (motion detection alone), pipeline (the online "
                   "moving-shape system's stages) or all (every suite, with DIR/bench.json, "
                   "report.html and report.md)")
       ->check(CLI::IsMember({"render", "core", "motion", "pipeline", "all"}));
-  cmd->add_option("--out", *out, "all: folder for bench.json, report.html, report.md, plots");
+  cmd->add_option("--out", r->out, "all: folder for bench.json, report.html, report.md, plots");
   cmd->add_flag("--quick", all->quick,
                 "all: fewer frames, radii and repeats (the whole run in about a minute)");
   cmd->add_option("--scene", o->scene.scene, "Scene YAML (default: the built-in default scene)");
@@ -50,37 +45,7 @@ void add_bench_command(CLI::App& app) {
                   "core: timed runs of the slow PCL baselines (median)")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--plots", core->plots, "core: directory for SVG plots of time vs radius");
-  cmd->callback([o, core, suite, all, out] {
-    if (*suite == "all") {
-      all->out = *out;
-      all->threads = o->threads;
-      all->scene = o->scene;
-      const nlohmann::json bench = bench_all(*all);
-      if (!o->json.empty()) write_file_atomic(o->json, bench.dump(2) + "\n");
-      return;
-    }
-    nlohmann::json result;
-    if (*suite == "core") {
-      core->scene.scene = o->scene.scene;
-      core->sensor = o->sensor;
-      core->threads = o->threads;
-      // Motion detection times a rendered sequence, not the one cloud the other sections share.
-      std::vector<std::string>& sections = core->sections;
-      const auto motion = std::find(sections.begin(), sections.end(), "motion");
-      const bool all = sections.empty(), with_motion = all || motion != sections.end();
-      if (motion != sections.end()) sections.erase(motion);
-      if (all || !sections.empty()) result["core"] = bench_core(*core);
-      if (with_motion && core->cloud.empty()) {
-        const nlohmann::json motion_figures = bench_motion(*o);
-        for (auto it = motion_figures.begin(); it != motion_figures.end(); ++it)
-          result["core"][it.key()]["motion"] = it.value();
-      }
-    }
-    if (*suite == "render") result["render"] = bench_render(*o);
-    if (*suite == "motion") result["motion"] = bench_motion(*o);
-    if (*suite == "pipeline") result["pipeline"] = bench_pipeline(*o);
-    if (!o->json.empty()) write_file_atomic(o->json, result.dump(2) + "\n");
-  });
+  cmd->callback([r] { run_bench(*r); });
 }
 
 }  // namespace kinsim::cli
