@@ -15,10 +15,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.hpp"
 #include "common/parallel.hpp"
 #include "dataset/dataset_manifest.hpp"
 #include "dataset/model_stage.hpp"
-#include "common/atomic_file.hpp"
 #include "render/io/pcd_io.hpp"
 #include "render/io/sha256.hpp"
 #include "render/noise/noise_config_json.hpp"
@@ -122,7 +122,9 @@ json room_record(const ModelStage& stage, const SensorModel& sensor,
   for (std::size_t k = 0; k < stage.furniture().size(); ++k) {
     const RoomPiece& p = stage.furniture()[k];
     const auto label = static_cast<std::uint16_t>(stage.walls_label() + 1 + k);
-    furniture.push_back({{"key", p.key}, {"class", p.class_name}, {"label", label},
+    furniture.push_back({{"key", p.key},
+                         {"class", p.class_name},
+                         {"label", label},
                          {"source", p.generator + " --seed " + std::to_string(p.seed)},
                          {"pose", pose_json(p.pose)}});
     if (hidden.count(label))
@@ -132,11 +134,12 @@ json room_record(const ModelStage& stage, const SensorModel& sensor,
     occluders.push_back({{"key", "walls"},
                          {"label", stage.walls_label()},
                          {"pixels", hidden[stage.walls_label()]}});
-  return {{"walls_label", stage.walls_label()},
-          {"furniture", furniture},
-          {"unoccluded_pixels", alone},
-          {"visible_fraction", alone ? static_cast<double>(seen) / static_cast<double>(alone) : 0.0},
-          {"occluders", occluders}};
+  return {
+      {"walls_label", stage.walls_label()},
+      {"furniture", furniture},
+      {"unoccluded_pixels", alone},
+      {"visible_fraction", alone ? static_cast<double>(seen) / static_cast<double>(alone) : 0.0},
+      {"occluders", occluders}};
 }
 
 std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, const DatasetSample& s,
@@ -149,7 +152,7 @@ std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, cons
   const Eigen::Isometry3d camera =
       w.stage->camera(s.azimuth_deg, s.distance, spec.views.sensor_height);
   const std::uint64_t seed = sample_seed(spec.seed, s.key);
-  const NoiseModel* noise = inst.noise == "kinect"        ? &w.kinect
+  const NoiseModel* noise = inst.noise == "kinect"         ? &w.kinect
                             : inst.noise == "kinect-fast"  ? &w.kinect_fast
                             : inst.noise == "kinect-white" ? &w.kinect_white
                                                            : &w.none;

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "apps/kinsim/commands.hpp"
-#include "harness/validation/noise_fit.hpp"
-#include "harness/progress.hpp"
 #include "common/atomic_file.hpp"
+#include "harness/progress.hpp"
+#include "harness/validation/noise_fit.hpp"
 #include "render/scene/noise_loader.hpp"
 
 namespace kinsim::cli {
@@ -52,8 +52,8 @@ void run_noise_fit(const NoiseFitArgs& a) {
   comment << "\nvalidate-real loss " << fit.start_loss << " with the preset, " << fit.fitted_loss
           << " fitted (" << fit.evaluations << " evaluations)";
   write_file_atomic(a.out, noise_profile_yaml(fit.fitted, comment.str()));
-  std::printf("loss %.4f -> %.4f in %d evaluations; profile %s\n", fit.start_loss,
-              fit.fitted_loss, fit.evaluations, a.out.c_str());
+  std::printf("loss %.4f -> %.4f in %d evaluations; profile %s\n", fit.start_loss, fit.fitted_loss,
+              fit.evaluations, a.out.c_str());
 }
 
 }  // namespace

@@ -72,7 +72,7 @@ struct Timing {
   double ms = 0, embree_ms = 0, noise_ms = 0;
   /// Process CPU time per frame (all threads): steadier than wall time on a shared machine.
   double cpu_ms = 0, cpu_noise_ms = 0;
-  NoiseStageTimes stages;  ///< medians of each noise stage's wall time
+  NoiseStageTimes stages;    ///< medians of each noise stage's wall time
   double fast_noise_ms = 0;  ///< the same frames with `kinect-fast`
 };
 
@@ -95,7 +95,8 @@ NoisyTiming time_noisy(const SceneSpec& spec, const NoiseConfig& noise, CastStra
     lateral.push_back(st.lateral), shadow.push_back(st.shadow);
     window.push_back(st.window), per_pixel.push_back(st.per_pixel);
   }
-  return {median(wall), median(cpu_time),
+  return {median(wall),
+          median(cpu_time),
           {median(lateral), median(shadow), median(window), median(per_pixel)}};
 }
 
@@ -128,8 +129,8 @@ Timing time_strategy(const SceneSpec& spec, const NoiseConfig& noise, CastStrate
   const NoisyTiming noisy = time_noisy(spec, noise, strategy, threads, frames, warmup);
   const NoisyTiming fast =
       time_noisy(spec, *NoiseConfig::preset("kinect-fast"), strategy, threads, frames, warmup);
-  Timing t{median(ours), median(bare), noisy.ms, median(ours_cpu), noisy.cpu_ms, noisy.stages,
-           fast.ms};
+  Timing t{median(ours), median(bare), noisy.ms, median(ours_cpu),
+           noisy.cpu_ms, noisy.stages, fast.ms};
   return t;
 }
 

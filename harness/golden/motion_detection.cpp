@@ -17,8 +17,9 @@ std::vector<GoldenCase> motion_detection_cases() {
   c.name = "motion_detection";
   c.file = "motion_detection.json";
   c.fast = false;
-  c.what = "motion detection precision/recall on scenes/default.yaml with the kinect-white "
-           "noise (validate-motion --noise kinect-white)";
+  c.what =
+      "motion detection precision/recall on scenes/default.yaml with the kinect-white "
+      "noise (validate-motion --noise kinect-white)";
   c.compute = [](const GoldenRun& r) {
     // The detector's thresholds are tuned on the per-pixel model; on the structured-light
     // sensor's correlated error they are not yet (docs/noise-model.md).

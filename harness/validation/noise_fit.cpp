@@ -18,17 +18,30 @@ FreeParameter real(const char* name, Field field, double lo, double hi) {
 
 std::vector<FreeParameter> free_parameters(NoiseConfig::Model model) {
   std::vector<FreeParameter> p = {
-      real("distortion.amplitude_px", [](NoiseConfig& c) -> double& { return c.distortion.amplitude_px; }, 0.002, 0.5),
-      real("distortion.scale_px", [](NoiseConfig& c) -> double& { return c.distortion.scale_px; }, 8, 400),
+      real(
+          "distortion.amplitude_px",
+          [](NoiseConfig& c) -> double& { return c.distortion.amplitude_px; }, 0.002, 0.5),
+      real(
+          "distortion.scale_px", [](NoiseConfig& c) -> double& { return c.distortion.scale_px; }, 8,
+          400),
   };
   if (model == NoiseConfig::Model::kKinect) {
-    p.push_back(real("ir.speckle_contrast", [](NoiseConfig& c) -> double& { return c.ir.speckle_contrast; }, 0.01, 1.5));
-    p.push_back(real("ir.shot_noise", [](NoiseConfig& c) -> double& { return c.ir.shot_noise; }, 0.002, 1.0));
-    p.push_back(real("ir.read_noise", [](NoiseConfig& c) -> double& { return c.ir.read_noise; }, 1e-4, 0.1));
-    p.push_back(real("ir.blur_sigma_px", [](NoiseConfig& c) -> double& { return c.ir.blur_sigma_px; }, 0.2, 2.0));
+    p.push_back(real(
+        "ir.speckle_contrast", [](NoiseConfig& c) -> double& { return c.ir.speckle_contrast; },
+        0.01, 1.5));
+    p.push_back(real(
+        "ir.shot_noise", [](NoiseConfig& c) -> double& { return c.ir.shot_noise; }, 0.002, 1.0));
+    p.push_back(real(
+        "ir.read_noise", [](NoiseConfig& c) -> double& { return c.ir.read_noise; }, 1e-4, 0.1));
+    p.push_back(real(
+        "ir.blur_sigma_px", [](NoiseConfig& c) -> double& { return c.ir.blur_sigma_px; }, 0.2,
+        2.0));
   } else {
-    p.push_back(real("axial.base", [](NoiseConfig& c) -> double& { return c.axial.base; }, 1e-5, 0.02));
-    p.push_back(real("axial.quadratic", [](NoiseConfig& c) -> double& { return c.axial.quadratic; }, 1e-5, 0.05));
+    p.push_back(real(
+        "axial.base", [](NoiseConfig& c) -> double& { return c.axial.base; }, 1e-5, 0.02));
+    p.push_back(real(
+        "axial.quadratic", [](NoiseConfig& c) -> double& { return c.axial.quadratic; }, 1e-5,
+        0.05));
     p.push_back({"axial.correlation_px",
                  [](const NoiseConfig& c) { return double(c.axial.correlation_px); },
                  [](NoiseConfig& c, double v) { c.axial.correlation_px = int(std::lround(v)); }, 1,

@@ -100,9 +100,8 @@ std::string plane_scene_yaml(int width, const PlaneFit& plane, const Eigen::Vect
          "\nnoise: none\n" + kCamera +
          "objects:\n  - {name: plane, shape: {type: plane, size: [40, 40]}, color: [" +
          std::to_string(color[0]) + ", " + std::to_string(color[1]) + ", " +
-         std::to_string(color[2]) + "], pose: {position: [" +
-         g9(c.x()) + ", " + g9(c.y()) + ", " + g9(c.z()) + "], rotation_deg: [0, " + g9(pitch) +
-         ", " + g9(yaw) + "]}}\n";
+         std::to_string(color[2]) + "], pose: {position: [" + g9(c.x()) + ", " + g9(c.y()) + ", " +
+         g9(c.z()) + "], rotation_deg: [0, " + g9(pitch) + ", " + g9(yaw) + "]}}\n";
 }
 
 /// The real plane's mean colour over its mask; the simulated plane takes it, so its IR

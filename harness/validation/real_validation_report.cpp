@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/pictures/svg_plot.hpp"
 #include "common/atomic_file.hpp"
+#include "harness/pictures/svg_plot.hpp"
 
 namespace kinsim::cli {
 
@@ -169,8 +169,8 @@ std::string real_validation_markdown(const RealValidation& r) {
     o << "\n## " << f.file << "\n\n"
       << f.width << " x " << f.height << "; plane normal (" << fmt(n.x(), 3) << ", "
       << fmt(n.y(), 3) << ", " << fmt(n.z(), 3) << "), distance " << fmt(f.plane.offset, 3)
-      << " m, " << f.mask_pixels << " pixels in the mask, mean colour " << f.plane_color[0]
-      << " " << f.plane_color[1] << " " << f.plane_color[2] << "; loss " << fmt(real_frame_loss(f), 3)
+      << " m, " << f.mask_pixels << " pixels in the mask, mean colour " << f.plane_color[0] << " "
+      << f.plane_color[1] << " " << f.plane_color[2] << "; loss " << fmt(real_frame_loss(f), 3)
       << ".\n\n"
       << band_rows_md(f) << "\n"
       << verdict_lines(f.verdicts, "- ") << "\n![sigma](" << stem << "_sigma.svg)\n\n![acf]("

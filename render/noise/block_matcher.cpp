@@ -65,8 +65,7 @@ void window_moments(const std::vector<float>& image, int width, int height, int 
 
 /// Sliding minimum of lo and maximum of hi over 2h+1 entries of a row (clamped at its ends):
 /// the row padded with neutral values, then runs of 1, 2, 4, ... entries as in window_sums.
-void row_min_max(const float* lo, const float* hi, int count, int h, float* lo_out,
-                 float* hi_out) {
+void row_min_max(const float* lo, const float* hi, int count, int h, float* lo_out, float* hi_out) {
   thread_local std::vector<float> a, b;
   const float inf = std::numeric_limits<float>::infinity();
   const auto n = std::size_t(count + 2 * h);
@@ -225,7 +224,8 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
       for (int r = 0; r < th + 2 * h; ++r) {
         const std::size_t v = std::size_t(v0 - h + r);
         const float* live = ir.data() + v * std::size_t(W) + std::size_t(u0 - h);
-        const float* ref = reference.image.data() + v * S + std::size_t(u0 - h + d + reference.margin);
+        const float* ref =
+            reference.image.data() + v * S + std::size_t(u0 - h + d + reference.margin);
         float* out = product.data() + std::size_t(r) * std::size_t(ew);
         for (int c = 0; c < ew; ++c) out[c] = live[c] * ref[c];
       }

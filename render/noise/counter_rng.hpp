@@ -18,7 +18,7 @@ enum class NoiseStream : std::uint8_t {
   kInfrared = 4,    ///< the IR camera's sensor noise (`kinect`)
   kCorrelated = 5,  ///< the deviates a window averages (`kinect-fast`)
   kSpeckle = 6,     ///< laser speckle on the lit surfaces (`kinect`)
-};  // below CounterRng::kStreams
+};                  // below CounterRng::kStreams
 
 /// SplitMix64's output mix (Steele, Lea & Flood 2014, "Fast splittable pseudorandom number
 /// generators"): a bijection on 64 bits with full avalanche, used here as a counter-based

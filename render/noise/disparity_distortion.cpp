@@ -16,7 +16,9 @@ double gaussian(std::uint64_t key) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
-double smoothstep(double t) { return t * t * (3 - 2 * t); }
+double smoothstep(double t) {
+  return t * t * (3 - 2 * t);
+}
 
 }  // namespace
 
@@ -38,7 +40,9 @@ DisparityDistortion::DisparityDistortion(const DisparityDistortionConfig& config
       const double gx = u / step;
       const int x0 = int(gx);
       const double tx = smoothstep(gx - x0);
-      auto g = [&](int x, int y) { return grid[std::size_t(y) * std::size_t(gw) + std::size_t(x)]; };
+      auto g = [&](int x, int y) {
+        return grid[std::size_t(y) * std::size_t(gw) + std::size_t(x)];
+      };
       const double top = g(x0, y0) + tx * (g(x0 + 1, y0) - g(x0, y0));
       const double bottom = g(x0, y0 + 1) + tx * (g(x0 + 1, y0 + 1) - g(x0, y0 + 1));
       const double value = top + ty * (bottom - top);

@@ -15,8 +15,8 @@ class DisparityDistortion {
  public:
   /// The field over a width x height matching image of device `device_seed`; zero when
   /// disabled.
-  DisparityDistortion(const DisparityDistortionConfig& config, std::uint64_t device_seed,
-                      int width, int height);
+  DisparityDistortion(const DisparityDistortionConfig& config, std::uint64_t device_seed, int width,
+                      int height);
 
   /// Disparity error (px) at pixel (u, v); pixels outside the image take the nearest edge's.
   float at(int u, int v) const;

@@ -23,7 +23,8 @@ void gaussian_blur(std::vector<float>& image, int width, int height, double sigm
     float* out = rows.data() + v * W;
     for (int u = 0; u < width; ++u) {
       float s = 0.f;
-      for (int j = -r; j <= r; ++j) s += k[std::size_t(j + r)] * in[std::clamp(u + j, 0, width - 1)];
+      for (int j = -r; j <= r; ++j)
+        s += k[std::size_t(j + r)] * in[std::clamp(u + j, 0, width - 1)];
       out[u] = s;
     }
   });
@@ -39,8 +40,8 @@ void gaussian_blur(std::vector<float>& image, int width, int height, double sigm
 }
 
 void IrImage::render(const Frame& frame, const std::vector<float>& reflectance,
-                     const SpecklePattern& pattern, double fb, const CounterRng& rng,
-                     int threads, std::vector<float>& image) const {
+                     const SpecklePattern& pattern, double fb, const CounterRng& rng, int threads,
+                     std::vector<float>& image) const {
   const int W = frame.width(), H = frame.height();
   image.assign(frame.size(), 0.f);
   const Eigen::Vector3f projector(float(frame.sensor.baseline), 0.f, 0.f);

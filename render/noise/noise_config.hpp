@@ -71,7 +71,7 @@ struct IrImageConfig {
   double speckle_contrast = 0.3;  ///< standard deviation / mean of the speckle grain
   double read_noise = 0.002;      ///< electronic noise floor
   double shot_noise = 0.02;       ///< shot-noise gain
-  double blur_sigma_px = 0.5;  ///< the IR camera's optics and binning, Gaussian, px
+  double blur_sigma_px = 0.5;     ///< the IR camera's optics and binning, Gaussian, px
 };
 // Where a scene gives an object no `ir_reflectance`, a surface reflects its colour's luma
 // (Rec. 601 on the 8-bit values): black surfaces return nothing, as on a Kinect.

@@ -40,12 +40,9 @@ nlohmann::json noise_config_json(const NoiseConfig& c) {
   j["lateral"] = {{"enabled", c.lateral.enabled},
                   {"sigma_px", c.lateral.sigma_px},
                   {"method", lateral_method_name(c.lateral.method)}};
-  j["axial"] = {{"enabled", c.axial.enabled},
-                {"base", c.axial.base},
-                {"quadratic", c.axial.quadratic},
-                {"z_offset", c.axial.z_offset},
-                {"angular", c.axial.angular},
-                {"correlation_px", c.axial.correlation_px}};
+  j["axial"] = {{"enabled", c.axial.enabled},     {"base", c.axial.base},
+                {"quadratic", c.axial.quadratic}, {"z_offset", c.axial.z_offset},
+                {"angular", c.axial.angular},     {"correlation_px", c.axial.correlation_px}};
   j["dropout"] = {
       {"enabled", c.dropout.enabled},         {"range", c.dropout.range},
       {"grazing_deg", c.dropout.grazing_deg}, {"grazing_ramp_deg", c.dropout.grazing_ramp_deg},

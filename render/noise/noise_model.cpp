@@ -121,8 +121,8 @@ void NoiseModel::distort(Frame& frame, const MatchingScale& matching) const {
   const int W = frame.width(), H = frame.height();
   const int mw = int(std::lround(W * matching.factor)), mh = int(std::lround(H * matching.factor));
   if (!distortion_ || distortion_->field().size() != std::size_t(mw) * std::size_t(mh))
-    distortion_ = std::make_unique<DisparityDistortion>(
-        config_.distortion, config_.pattern.device_seed, mw, mh);
+    distortion_ = std::make_unique<DisparityDistortion>(config_.distortion,
+                                                        config_.pattern.device_seed, mw, mh);
   const double fb = matching.fb;
   for (int v = 0; v < H; ++v)
     for (int u = 0; u < W; ++u) {

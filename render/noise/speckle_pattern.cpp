@@ -10,7 +10,9 @@ namespace kinsim {
 namespace {
 
 /// Uniform in [0, 1) from one 64-bit hash.
-double unit(std::uint64_t bits) { return double(bits >> 11) * 0x1p-53; }
+double unit(std::uint64_t bits) {
+  return double(bits >> 11) * 0x1p-53;
+}
 
 }  // namespace
 

@@ -1,6 +1,8 @@
 #include "render/scene/noise_loader.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <iomanip>
 #include <sstream>
@@ -10,6 +12,14 @@ namespace kinsim {
 namespace {
 
 constexpr double kBig = 1e9;
+
+/// The shortest decimal that reads back to `v` (15 significant digits where they suffice).
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  if (std::strtod(buf, nullptr) != v) std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 std::string format_number(double v) {
   std::ostringstream s;
@@ -74,7 +84,8 @@ void stage(const YamlReader& in, const YAML::Node& node, const char* key,
 }
 
 void read_pixel_stages(const YamlReader& in, const YAML::Node& node, NoiseConfig& c) {
-  stage(in, node, "shadow", {"enabled"}, [&](const StageReader& s) { s.flag("enabled", c.shadow.enabled); });
+  stage(in, node, "shadow", {"enabled"},
+        [&](const StageReader& s) { s.flag("enabled", c.shadow.enabled); });
   stage(in, node, "lateral", {"enabled", "sigma_px", "method"}, [&](const StageReader& s) {
     s.flag("enabled", c.lateral.enabled);
     s.number("sigma_px", c.lateral.sigma_px, 0, 100);
@@ -90,7 +101,8 @@ void read_pixel_stages(const YamlReader& in, const YAML::Node& node, NoiseConfig
     else
       in.fail(m, "unknown noise.lateral.method '" + name + "' (expected resample or recast)");
   }
-  stage(in, node, "axial", {"enabled", "base", "quadratic", "z_offset", "angular", "correlation_px"},
+  stage(in, node, "axial",
+        {"enabled", "base", "quadratic", "z_offset", "angular", "correlation_px"},
         [&](const StageReader& s) {
           s.flag("enabled", c.axial.enabled);
           s.number("base", c.axial.base, 0, kBig);
@@ -127,7 +139,8 @@ void read_structured_light(const YamlReader& in, const YAML::Node& node, NoiseCo
           s.number("dot_sigma_px", c.pattern.dot_sigma_px, 0.2, 4);
           s.number("registration_gain", c.pattern.registration_gain, 0, 20);
         });
-  stage(in, node, "ir", {"ambient", "speckle_contrast", "read_noise", "shot_noise", "blur_sigma_px"},
+  stage(in, node, "ir",
+        {"ambient", "speckle_contrast", "read_noise", "shot_noise", "blur_sigma_px"},
         [&](const StageReader& s) {
           s.number("ambient", c.ir.ambient, 0, 100);
           s.number("speckle_contrast", c.ir.speckle_contrast, 0, 2);
@@ -146,19 +159,19 @@ void read_structured_light(const YamlReader& in, const YAML::Node& node, NoiseCo
           s.number("uniqueness", c.matcher.uniqueness, 0, 1);
           s.number("min_contrast", c.matcher.min_contrast, 0, 10);
         });
-  stage(in, node, "distortion", {"enabled", "amplitude_px", "scale_px"},
-        [&](const StageReader& s) {
-          s.flag("enabled", c.distortion.enabled);
-          s.number("amplitude_px", c.distortion.amplitude_px, 0, 2);
-          s.number("scale_px", c.distortion.scale_px, 4, 1000);
-        });
+  stage(in, node, "distortion", {"enabled", "amplitude_px", "scale_px"}, [&](const StageReader& s) {
+    s.flag("enabled", c.distortion.enabled);
+    s.number("amplitude_px", c.distortion.amplitude_px, 0, 2);
+    s.number("scale_px", c.distortion.scale_px, 4, 1000);
+  });
 }
 
 NoiseConfig preset_named(const YAML::Node& node, const YamlReader& in) {
   const std::string model = in.string(node, "noise");
   const auto preset = NoiseConfig::preset(model);
   if (!preset)
-    in.fail(node, "unknown noise model '" + model + "' (expected none, kinect, kinect-fast or kinect-white)");
+    in.fail(node, "unknown noise model '" + model +
+                      "' (expected none, kinect, kinect-fast or kinect-white)");
   return *preset;
 }
 
@@ -168,8 +181,8 @@ NoiseConfig parse_noise(const YAML::Node& node, const YamlReader& in,
                         const std::filesystem::path& base_dir) {
   if (!node.IsMap()) return preset_named(node, in);
   in.check_keys(node, "noise",
-                {"model", "profile", "matching_width", "shadow", "lateral", "axial",
-                 "quantization", "dropout", "pattern", "ir", "matcher", "distortion"});
+                {"model", "profile", "matching_width", "shadow", "lateral", "axial", "quantization",
+                 "dropout", "pattern", "ir", "matcher", "distortion"});
   NoiseConfig c;
   if (node["profile"] && node["model"])
     in.fail(node["model"], "noise takes a model or a profile, not both");
@@ -186,8 +199,8 @@ NoiseConfig parse_noise(const YAML::Node& node, const YamlReader& in,
   if (node["matching_width"]) {
     const long long w = in.integer(node["matching_width"], "noise.matching_width");
     if (w < 16 || w > 4096)
-      in.fail(node["matching_width"], "noise.matching_width must be in 16..4096, got " +
-                                          node["matching_width"].Scalar());
+      in.fail(node["matching_width"],
+              "noise.matching_width must be in 16..4096, got " + node["matching_width"].Scalar());
     c.matching_width = int(w);
   }
   read_pixel_stages(in, node, c);
@@ -209,45 +222,47 @@ NoiseConfig load_noise_profile(const std::filesystem::path& file) {
 
 std::string noise_profile_yaml(const NoiseConfig& c, const std::string& comment) {
   std::ostringstream o;
-  o << std::setprecision(17);  // every double reads back to itself
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) o << "# " << line << "\n";
   auto on = [](bool b) { return b ? "true" : "false"; };
   o << "model: " << noise_model_name(c.model) << "\n";
   if (!c.enabled()) return o.str();
-  o << "matching_width: " << c.matching_width << "\n";
+  o << "matching_width: " << num(c.matching_width) << "\n";
   o << "shadow: {enabled: " << on(c.shadow.enabled) << "}\n";
   o << "quantization: {enabled: " << on(c.quantization.enabled)
-    << ", steps_per_px: " << c.quantization.steps_per_px
-    << ", depth_unit: " << c.quantization.depth_unit << "}\n";
+    << ", steps_per_px: " << num(c.quantization.steps_per_px)
+    << ", depth_unit: " << num(c.quantization.depth_unit) << "}\n";
   o << "distortion: {enabled: " << on(c.distortion.enabled)
-    << ", amplitude_px: " << c.distortion.amplitude_px << ", scale_px: " << c.distortion.scale_px
-    << "}\n";
+    << ", amplitude_px: " << num(c.distortion.amplitude_px)
+    << ", scale_px: " << num(c.distortion.scale_px) << "}\n";
   o << "dropout: {enabled: " << on(c.dropout.enabled) << ", range: " << on(c.dropout.range)
-    << ", grazing_deg: " << c.dropout.grazing_deg
-    << ", grazing_ramp_deg: " << c.dropout.grazing_ramp_deg
-    << ", window_px: " << c.dropout.window_px << ", min_consistent: " << c.dropout.min_consistent
-    << ", jump_px: " << c.dropout.jump_px << "}\n";
+    << ", grazing_deg: " << num(c.dropout.grazing_deg)
+    << ", grazing_ramp_deg: " << num(c.dropout.grazing_ramp_deg)
+    << ", window_px: " << num(c.dropout.window_px)
+    << ", min_consistent: " << num(c.dropout.min_consistent)
+    << ", jump_px: " << num(c.dropout.jump_px) << "}\n";
   if (c.model == NoiseConfig::Model::kKinect) {
-    o << "pattern: {device_seed: " << c.pattern.device_seed
-      << ", dot_density: " << c.pattern.dot_density << ", dot_sigma_px: " << c.pattern.dot_sigma_px
-      << ", registration_gain: " << c.pattern.registration_gain << "}\n";
-    o << "ir: {ambient: " << c.ir.ambient << ", speckle_contrast: " << c.ir.speckle_contrast
-      << ", read_noise: " << c.ir.read_noise
-      << ", shot_noise: " << c.ir.shot_noise << ", blur_sigma_px: " << c.ir.blur_sigma_px
-      << "}\n";
-    o << "matcher: {window_px: " << c.matcher.window_px
-      << ", reference_depth: " << c.matcher.reference_depth
-      << ", search_margin_px: " << c.matcher.search_margin_px
-      << ", min_score: " << c.matcher.min_score << ", uniqueness: " << c.matcher.uniqueness
-      << ", min_contrast: " << c.matcher.min_contrast << "}\n";
+    o << "pattern: {device_seed: " << std::to_string(c.pattern.device_seed)
+      << ", dot_density: " << num(c.pattern.dot_density)
+      << ", dot_sigma_px: " << num(c.pattern.dot_sigma_px)
+      << ", registration_gain: " << num(c.pattern.registration_gain) << "}\n";
+    o << "ir: {ambient: " << num(c.ir.ambient)
+      << ", speckle_contrast: " << num(c.ir.speckle_contrast)
+      << ", read_noise: " << num(c.ir.read_noise) << ", shot_noise: " << num(c.ir.shot_noise)
+      << ", blur_sigma_px: " << num(c.ir.blur_sigma_px) << "}\n";
+    o << "matcher: {window_px: " << num(c.matcher.window_px)
+      << ", reference_depth: " << num(c.matcher.reference_depth)
+      << ", search_margin_px: " << num(c.matcher.search_margin_px)
+      << ", min_score: " << num(c.matcher.min_score)
+      << ", uniqueness: " << num(c.matcher.uniqueness)
+      << ", min_contrast: " << num(c.matcher.min_contrast) << "}\n";
   } else {
-    o << "lateral: {enabled: " << on(c.lateral.enabled) << ", sigma_px: " << c.lateral.sigma_px
+    o << "lateral: {enabled: " << on(c.lateral.enabled) << ", sigma_px: " << num(c.lateral.sigma_px)
       << ", method: " << lateral_method_name(c.lateral.method) << "}\n";
-    o << "axial: {enabled: " << on(c.axial.enabled) << ", base: " << c.axial.base
-      << ", quadratic: " << c.axial.quadratic << ", z_offset: " << c.axial.z_offset
-      << ", angular: " << c.axial.angular << ", correlation_px: " << c.axial.correlation_px
-      << "}\n";
+    o << "axial: {enabled: " << on(c.axial.enabled) << ", base: " << num(c.axial.base)
+      << ", quadratic: " << num(c.axial.quadratic) << ", z_offset: " << num(c.axial.z_offset)
+      << ", angular: " << num(c.axial.angular)
+      << ", correlation_px: " << num(c.axial.correlation_px) << "}\n";
   }
   return o.str();
 }

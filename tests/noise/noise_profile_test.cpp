@@ -60,7 +60,8 @@ TEST_F(NoiseProfile, ASceneNamesItsProfileRelativeToItself) {
   EXPECT_EQ(spec.noise.ir.read_noise, 0.0071);
   EXPECT_EQ(spec.noise.profile, (dir_ / "profiles/device.yaml").string());
   // Keys beside the profile override it.
-  const auto tuned = write("tuned.yaml", "noise: {profile: profiles/device.yaml, ir: {ambient: 0.5}}\n");
+  const auto tuned =
+      write("tuned.yaml", "noise: {profile: profiles/device.yaml, ir: {ambient: 0.5}}\n");
   EXPECT_EQ(load_scene(tuned).noise.ir.ambient, 0.5);
   EXPECT_EQ(load_scene(tuned).noise.ir.read_noise, 0.0071);
 }
@@ -81,7 +82,8 @@ TEST_F(NoiseProfile, EveryBadKeyOrValueIsAnErrorNamingFileAndLine) {
       {"model: kinect\npattern: {dot_density: 0}\n", ":2: noise.pattern.dot_density must be in"},
       {"model: kinect\npattern: {device_seed: -3}\n", ":2: noise.pattern.device_seed must be >= 0"},
       {"model: kinect\nmatcher: {min_score: 2}\n", ":2: noise.matcher.min_score must be in"},
-      {"model: kinect\ndistortion: {amplitude_px: 5}\n", ":2: noise.distortion.amplitude_px must be in"},
+      {"model: kinect\ndistortion: {amplitude_px: 5}\n",
+       ":2: noise.distortion.amplitude_px must be in"},
       {"model: kinect\nmatching_width: 8\n", ":2: noise.matching_width must be in 16..4096"},
       {"model: kinect-slow\n", ":1: unknown noise model 'kinect-slow'"},
       {"ir: {ambient: 0.1}\n", ":1: noise needs a model"},

@@ -25,7 +25,9 @@ NoiseConfig noiseless() {
 }
 
 /// Level step z^2 / (8 f b) of the 640 px matching image.
-double level_step(double z) { return z * z / (8 * 580.0 * 0.075); }
+double level_step(double z) {
+  return z * z / (8 * 580.0 * 0.075);
+}
 
 struct PlaneError {
   double valid_fraction = 0, within_one_level = 0, within_two_levels = 0;

@@ -64,7 +64,8 @@ TEST(BackgroundSubtraction, FindsTheDefaultScenesBall) {
 TEST(BackgroundSubtraction, EmptySceneAgainstItselfIsBackground) {
   // Two captures of the empty room (frames 0 and 20: different noise, nothing moved).
   const Frame a = render_default(0, false), b = render_default(20, false);
-  const std::vector<std::uint8_t> mask = foreground_mask(cli::organized_cloud(a), cli::organized_cloud(b), {});
+  const std::vector<std::uint8_t> mask =
+      foreground_mask(cli::organized_cloud(a), cli::organized_cloud(b), {});
   EXPECT_EQ(std::count(mask.begin(), mask.end(), 1), 0);
 }
 
