@@ -53,7 +53,7 @@ kinsim_test_folder(kinsim_dataset_tests dataset kinsim::dataset nlohmann_json::n
 if(TARGET kinsim_dataset_tests)
   add_dependencies(kinsim_dataset_tests kinsim)
 endif()
-# A real one-node Slurm cluster runs the README's job array (needs root, slurm-wlm and munge;
+# A real one-node Slurm cluster runs the job array of docs/datasets.md (needs root, slurm-wlm and munge;
 # select with `ctest -L slurm`, leave out with `-LE slurm`).
 add_test(NAME dataset_slurm_array
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dataset/slurm_array_test.sh $<TARGET_FILE:kinsim>
