@@ -32,7 +32,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 file(READ ${PROJECT_SOURCE_DIR}/scenes/default.yaml KINSIM_DEFAULT_SCENE)
 configure_file(scene/default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp @ONLY)
 target_sources(kinsim_render_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
-kinsim_render_part(cast cast/*.cpp noise/*.cpp sequence/*.cpp)
+kinsim_render_part(cast cast/*.cpp noise/*.cpp noise/structured_light/*.cpp sequence/*.cpp)
 # The caster's per-packet loops select between computed values; without FP traps to honour the
 # compiler vectorizes them. Results are unchanged: no operation is reordered or contracted.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

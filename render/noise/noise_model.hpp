@@ -23,7 +23,7 @@
 #include "render/noise/noise_config.hpp"
 #include "render/noise/noise_geometry.hpp"
 #include "render/noise/projector_shadow.hpp"
-#include "render/noise/structured_light.hpp"
+#include "render/noise/structured_light/structured_light.hpp"
 
 namespace kinsim {
 

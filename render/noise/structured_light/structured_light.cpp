@@ -1,4 +1,4 @@
-#include "render/noise/structured_light.hpp"
+#include "render/noise/structured_light/structured_light.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -14,12 +14,12 @@
 
 #include "render/cast/caster.hpp"
 #include "render/frame/frame.hpp"
-#include "render/noise/block_matcher.hpp"
-#include "render/noise/disparity_distortion.hpp"
-#include "render/noise/ir_image.hpp"
+#include "render/noise/structured_light/block_matcher.hpp"
+#include "render/noise/structured_light/disparity_distortion.hpp"
+#include "render/noise/structured_light/ir_image.hpp"
 #include "render/noise/noise_config.hpp"
 #include "render/noise/projector_shadow.hpp"
-#include "render/noise/speckle_pattern.hpp"
+#include "render/noise/structured_light/speckle_pattern.hpp"
 
 namespace kinsim {
 

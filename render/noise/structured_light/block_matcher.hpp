@@ -7,9 +7,9 @@
 
 #include <vector>
 
-#include "render/noise/disparity_distortion.hpp"
+#include "render/noise/structured_light/disparity_distortion.hpp"
 #include "render/noise/noise_config.hpp"
-#include "render/noise/speckle_pattern.hpp"
+#include "render/noise/structured_light/speckle_pattern.hpp"
 
 namespace kinsim {
 

@@ -1,4 +1,4 @@
-#include "render/noise/speckle_pattern.hpp"
+#include "render/noise/structured_light/speckle_pattern.hpp"
 
 #include <algorithm>
 #include <cmath>

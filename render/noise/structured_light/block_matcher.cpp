@@ -1,11 +1,11 @@
-#include "render/noise/block_matcher.hpp"
+#include "render/noise/structured_light/block_matcher.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "common/parallel.hpp"
-#include "render/noise/ir_image.hpp"
+#include "render/noise/structured_light/ir_image.hpp"
 
 namespace kinsim {
 

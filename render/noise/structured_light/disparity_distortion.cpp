@@ -1,4 +1,4 @@
-#include "render/noise/disparity_distortion.hpp"
+#include "render/noise/structured_light/disparity_distortion.hpp"
 
 #include <algorithm>
 #include <cmath>

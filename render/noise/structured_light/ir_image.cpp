@@ -1,4 +1,4 @@
-#include "render/noise/ir_image.hpp"
+#include "render/noise/structured_light/ir_image.hpp"
 
 #include <algorithm>
 #include <cmath>
