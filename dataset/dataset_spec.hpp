@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/sensor/sensor_model.hpp"
 
 namespace kinsim {

@@ -6,7 +6,7 @@
 #include "core/search/organized_search.hpp"
 #include "harness/frame_cloud.hpp"
 #include "harness/usage.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 
 namespace kinsim::cli {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "harness/validation/real_validation.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 
 namespace kinsim::cli {
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/sensor/sensor_model.hpp"
 
 namespace kinsim::cli {

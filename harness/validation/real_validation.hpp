@@ -19,7 +19,7 @@
 #include "core/cloud/organized_cloud.hpp"
 #include "harness/validation/real_frame_plane.hpp"
 #include "render/frame/frame.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/sensor/sensor_model.hpp"
 
 namespace kinsim {

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/noise/noise_math.hpp"
 
 namespace kinsim {

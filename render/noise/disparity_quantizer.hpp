@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "render/frame/frame.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/noise/noise_math.hpp"
 
 namespace kinsim {

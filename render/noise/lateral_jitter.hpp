@@ -7,7 +7,7 @@
 #include "render/cast/caster.hpp"
 #include "render/frame/frame.hpp"
 #include "render/noise/counter_rng.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/noise/noise_geometry.hpp"
 
 namespace kinsim {

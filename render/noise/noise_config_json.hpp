@@ -4,7 +4,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 
 namespace kinsim {
 

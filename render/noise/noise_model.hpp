@@ -20,7 +20,7 @@
 #include "render/noise/disparity_quantizer.hpp"
 #include "render/noise/dropouts.hpp"
 #include "render/noise/lateral_jitter.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/noise/noise_geometry.hpp"
 #include "render/noise/projector_shadow.hpp"
 #include "render/noise/structured_light/structured_light.hpp"

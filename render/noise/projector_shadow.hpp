@@ -11,7 +11,7 @@
 
 #include "render/cast/caster.hpp"
 #include "render/frame/frame.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 
 namespace kinsim {
 

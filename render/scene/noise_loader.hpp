@@ -8,7 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/scene/yaml_reader.hpp"
 
 namespace kinsim {

@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 
 #include "render/mesh/triangle_mesh.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/scene/trajectory.hpp"
 #include "render/sensor/sensor_model.hpp"
 

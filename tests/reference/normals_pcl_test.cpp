@@ -19,7 +19,7 @@
 #include "core/normals/normal_estimation.hpp"
 #include "core/search/organized_search.hpp"
 #include "harness/frame_cloud.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/scene/scene_spec.hpp"
 #include "render/sensor/sensor_model.hpp"
 #include "render/sequence/sequence_renderer.hpp"

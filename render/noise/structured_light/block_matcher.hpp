@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "render/noise/structured_light/disparity_distortion.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/noise/structured_light/speckle_pattern.hpp"
 
 namespace kinsim {

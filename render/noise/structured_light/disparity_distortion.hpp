@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 
 namespace kinsim {
 

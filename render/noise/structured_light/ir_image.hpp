@@ -8,7 +8,7 @@
 
 #include "render/frame/frame.hpp"
 #include "render/noise/counter_rng.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/noise/structured_light/speckle_pattern.hpp"
 
 namespace kinsim {

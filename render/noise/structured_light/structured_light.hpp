@@ -17,7 +17,7 @@
 #include "render/noise/structured_light/block_matcher.hpp"
 #include "render/noise/structured_light/disparity_distortion.hpp"
 #include "render/noise/structured_light/ir_image.hpp"
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 #include "render/noise/projector_shadow.hpp"
 #include "render/noise/structured_light/speckle_pattern.hpp"
 

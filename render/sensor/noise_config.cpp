@@ -1,4 +1,4 @@
-#include "render/noise/noise_config.hpp"
+#include "render/sensor/noise_config.hpp"
 
 #include <cmath>
 #include <sstream>
