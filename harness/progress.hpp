@@ -1,6 +1,9 @@
 #pragma once
-/// A progress line on stderr (done/total, rate, ETA), shown only for runs longer than a second
-/// so quick runs and scripts stay quiet.
+/// Progress on stderr (done/total, rate, ETA) for runs longer than a second, so quick runs and
+/// scripts stay quiet. On a terminal one line redrawn in place; into a file or pipe (Slurm logs,
+/// CI, `2> log`) a plain line every 10 s and a summary line at the end, never a `\r`.
+
+#include <unistd.h>
 
 #include <cstdio>
 #include <string>
@@ -12,34 +15,39 @@ namespace kinsim::cli {
 class Progress {
  public:
   Progress(std::string what, long total, std::string unit)
-      : what_(std::move(what)), unit_(std::move(unit)), total_(total) {}
+      : what_(std::move(what)), unit_(std::move(unit)), total_(total),
+        terminal_(::isatty(::fileno(stderr)) == 1) {}
   ~Progress() { finish(); }
 
   void step(long done) {
     done_ = done;
     const double s = clock_.seconds();
-    if (s < 1.0 || s - last_ < 0.2) return;
-    last_ = s;
+    if (s < 1.0) return;
     shown_ = true;
+    if (s - last_ < (terminal_ ? 0.2 : 10.0)) return;
+    last_ = s;
     const double rate = done_ / s;
     const double eta = rate > 0 ? (total_ - done_) / rate : 0.0;
-    std::fprintf(stderr, "\r%s %ld/%ld %s  %.1f %s/s  ETA %.1f s   ", what_.c_str(), done_, total_,
-                 unit_.c_str(), rate, unit_.c_str(), eta);
+    std::fprintf(stderr, terminal_ ? "\r%s %ld/%ld %s  %.1f %s/s  ETA %.1f s   "
+                                   : "%s %ld/%ld %s  %.1f %s/s  ETA %.1f s\n",
+                 what_.c_str(), done_, total_, unit_.c_str(), rate, unit_.c_str(), eta);
     std::fflush(stderr);
   }
   void finish() {
     if (!shown_) return;
     const double s = clock_.seconds();
-    std::fprintf(stderr, "\r%s %ld/%ld %s  %.1f %s/s  in %.1f s          \n", what_.c_str(), done_,
-                 total_, unit_.c_str(), done_ / s, unit_.c_str(), s);
+    std::fprintf(stderr, terminal_ ? "\r%s %ld/%ld %s  %.1f %s/s  in %.1f s          \n"
+                                   : "%s %ld/%ld %s  %.1f %s/s  in %.1f s\n",
+                 what_.c_str(), done_, total_, unit_.c_str(), done_ / s, unit_.c_str(), s);
     shown_ = false;
   }
 
  private:
   std::string what_, unit_;
   long total_ = 0, done_ = 0;
+  bool terminal_;
   Stopwatch clock_;
-  double last_ = 0.0;
+  double last_ = 0.0;  ///< seconds at the last line; the first comes after a second or 10 s
   bool shown_ = false;
 };
 

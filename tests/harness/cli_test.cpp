@@ -101,6 +101,17 @@ std::map<std::string, std::string> tree(const fs::path& root) {
   return files;
 }
 
+TEST_F(Cli, ProgressIntoAFileIsPlainLines) {
+  // stderr is a file here, as in a Slurm log: progress comes as whole lines, never redrawn.
+  const Result r = kinsim("render --frames 30 --no-preview --out " + (dir_ / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+  if (!r.err.empty()) {
+    EXPECT_EQ(r.err.back(), '\n') << r.err;
+    EXPECT_NE(r.err.find("render 30/30 frames"), std::string::npos) << r.err;
+  }
+}
+
 TEST_F(Cli, OutputIsByteIdenticalForAnyThreadCount) {
   const fs::path a = dir_ / "a", b = dir_ / "b";
   ASSERT_EQ(kinsim("render --sensor kinect-qvga --frames 4 --threads 1 --out " + a.string()).code,
