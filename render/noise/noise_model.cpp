@@ -144,7 +144,9 @@ void NoiseModel::correlate_axial_deviates(const Frame& frame, const MatchingScal
                                           const CounterRng& rng, int threads) const {
   const int W = frame.width(), H = frame.height();
   const int r = std::max(0, int(std::lround(config_.axial.correlation_px / matching.factor)) / 2);
-  std::vector<float> white(frame.size()), rows(frame.size());
+  std::vector<float>& white = white_;
+  std::vector<float>& rows = box_rows_;
+  white.resize(frame.size()), rows.resize(frame.size());
   parallel_for(std::size_t(H), threads, [&](std::size_t v) {
     thread_local GaussianRow normal;
     normal.fill(rng, v * std::size_t(W), W, NoiseStream::kAxial, /*pairs=*/false);

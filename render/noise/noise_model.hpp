@@ -20,10 +20,10 @@
 #include "render/noise/disparity_quantizer.hpp"
 #include "render/noise/dropouts.hpp"
 #include "render/noise/lateral_jitter.hpp"
-#include "render/sensor/noise_config.hpp"
 #include "render/noise/noise_geometry.hpp"
 #include "render/noise/projector_shadow.hpp"
 #include "render/noise/structured_light/structured_light.hpp"
+#include "render/sensor/noise_config.hpp"
 
 namespace kinsim {
 
@@ -48,8 +48,6 @@ class NoiseModel {
   void apply(Frame& frame, const Caster& caster, std::uint64_t seed) const;
 
   const NoiseConfig& config() const { return config_; }
-  /// The structured-light sensor of `kinect` (its last IR image and disparity); null otherwise.
-  const StructuredLight* structured_light() const { return structured_.get(); }
   /// Where the last apply() spent its time.
   const NoiseStageTimes& last_stage_times() const { return times_; }
 
@@ -71,6 +69,7 @@ class NoiseModel {
   std::unique_ptr<StructuredLight> structured_;
   mutable std::unique_ptr<DisparityDistortion> distortion_;  ///< kinect-fast, per geometry
   mutable std::vector<float> correlated_;                    ///< averaged axial deviates
+  mutable std::vector<float> white_, box_rows_;  ///< their white draws, and the row sums
   mutable NoiseStageTimes times_;
 };
 

@@ -141,7 +141,9 @@ void BlockMatcher::search_ranges(const std::vector<float>& true_disparity, int w
                                  SearchRange& range) const {
   const auto W = std::size_t(width), N = W * std::size_t(height);
   const int h = half_window();
-  std::vector<float> lo(N), hi(N), lo2(N), hi2(N);
+  // Frame-sized scratch, kept between frames.
+  std::vector<float>&lo = extent_[0], &hi = extent_[1], &lo2 = extent_[2], &hi2 = extent_[3];
+  for (std::vector<float>* e : {&lo, &hi, &lo2, &hi2}) e->resize(N);
   for (std::size_t i = 0; i < N; ++i) {
     const float d = true_disparity[i];
     lo[i] = std::isfinite(d) ? d : std::numeric_limits<float>::infinity();
@@ -191,11 +193,13 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
     const int v0 = h + int(t / std::size_t(tiles_x)) * kTileRows;
     const int tw = std::min(kTileColumns, W - h - u0), th = std::min(kTileRows, H - h - v0);
     const int ew = tw + 2 * h;  // the tile with its windows' margins
+    // The pixels the stream reads: every stride-th row and column.
+    auto read = [&](int r, int x) { return (v0 + r) % stride == 0 && (u0 + x) % stride == 0; };
     // The shifts any pixel of the tile searches.
     int tile_lo = reference.margin + 1, tile_hi = -reference.margin - 1;
     for (int r = 0; r < th; ++r)
       for (int x = 0; x < tw; ++x) {
-        if ((v0 + r) % stride != 0 || (u0 + x) % stride != 0) continue;
+        if (!read(r, x)) continue;
         const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
         if (range_.lo[p] > range_.hi[p] || inv_sd_[p] == 0.f) continue;
         tile_lo = std::min(tile_lo, int(range_.lo[p]));
@@ -212,7 +216,7 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
     wanted.assign(std::size_t(shifts), 0);
     for (int r = 0; r < th; ++r)
       for (int x = 0; x < tw; ++x) {
-        if ((v0 + r) % stride != 0 || (u0 + x) % stride != 0) continue;
+        if (!read(r, x)) continue;
         const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
         if (range_.lo[p] > range_.hi[p] || inv_sd_[p] == 0.f) continue;
         for (int d = range_.lo[p]; d <= range_.hi[p]; ++d) wanted[std::size_t(d - tile_lo)] = 1;
@@ -259,7 +263,7 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
     // 2. Each pixel's best shift, its validity, its sub-pixel refinement.
     for (int r = 0; r < th; ++r)
       for (int x = 0; x < tw; ++x) {
-        if ((v0 + r) % stride != 0 || (u0 + x) % stride != 0) continue;
+        if (!read(r, x)) continue;
         const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
         const int lo = range_.lo[p], hi = range_.hi[p];
         if (lo > hi || inv_sd_[p] == 0.f) continue;

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "render/noise/structured_light/disparity_distortion.hpp"
-#include "render/sensor/noise_config.hpp"
 #include "render/noise/structured_light/speckle_pattern.hpp"
+#include "render/sensor/noise_config.hpp"
 
 namespace kinsim {
 
@@ -59,6 +59,7 @@ class BlockMatcher {
   double steps_per_px_;
   mutable SearchRange range_;
   mutable std::vector<float> mean_, inv_sd_;  ///< the live image's windows
+  mutable std::vector<float> extent_[4];      ///< search_ranges' window minima and maxima
 };
 
 }  // namespace kinsim

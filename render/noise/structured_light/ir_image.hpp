@@ -8,8 +8,8 @@
 
 #include "render/frame/frame.hpp"
 #include "render/noise/counter_rng.hpp"
-#include "render/sensor/noise_config.hpp"
 #include "render/noise/structured_light/speckle_pattern.hpp"
+#include "render/sensor/noise_config.hpp"
 
 namespace kinsim {
 

@@ -19,7 +19,6 @@ double unit(std::uint64_t bits) {
 SpecklePattern::SpecklePattern(const SpecklePatternConfig& config, int first_column, int columns,
                                int rows)
     : first_column_(first_column),
-      columns_(columns),
       rows_(rows),
       row_samples_(columns * kOversampling + 1),
       samples_(std::size_t(rows) * std::size_t(row_samples_), 0.f) {

@@ -32,10 +32,6 @@ class SpecklePattern {
     return row[i] + t * (row[i + 1] - row[i]);
   }
 
-  int first_column() const { return first_column_; }
-  int columns() const { return columns_; }
-  int rows() const { return rows_; }
-
   /// Samples per projector pixel along a row: linear interpolation between samples a quarter
   /// pixel apart is within 1% of the Gaussian spots' exact profile.
   static constexpr int kOversampling = 4;
@@ -43,7 +39,7 @@ class SpecklePattern {
  private:
   void splat(double x, double y, double amplitude, double sigma);
 
-  int first_column_, columns_, rows_, row_samples_;
+  int first_column_, rows_, row_samples_;
   std::vector<float> samples_;  ///< rows x row_samples_
 };
 

@@ -14,12 +14,12 @@
 
 #include "render/cast/caster.hpp"
 #include "render/frame/frame.hpp"
+#include "render/noise/projector_shadow.hpp"
 #include "render/noise/structured_light/block_matcher.hpp"
 #include "render/noise/structured_light/disparity_distortion.hpp"
 #include "render/noise/structured_light/ir_image.hpp"
-#include "render/sensor/noise_config.hpp"
-#include "render/noise/projector_shadow.hpp"
 #include "render/noise/structured_light/speckle_pattern.hpp"
+#include "render/sensor/noise_config.hpp"
 
 namespace kinsim {
 
@@ -31,11 +31,6 @@ class StructuredLight {
   /// sensor reports; ground truth stays. `caster` is committed at the frame's time. Not
   /// thread-safe: keeps the device's pattern and scratch images between calls.
   void apply(Frame& frame, const Caster& caster, std::uint64_t seed) const;
-
-  /// The last frame's IR image and disparity (matching resolution), for pictures and tests.
-  const std::vector<float>& last_ir_image() const { return ir_; }
-  const std::vector<float>& last_disparity() const { return disparity_; }
-  int matching_width() const { return reference_.width; }
 
   /// Wall time (ms) of each stage of the last apply().
   struct Times {
