@@ -12,7 +12,7 @@
 #include "core/io/pcd_cloud.hpp"
 #include "dataset/dataset_manifest.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -134,4 +134,4 @@ recognition::VfhViewDatabase view_database(const std::vector<DatasetView>& views
   return db;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

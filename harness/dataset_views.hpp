@@ -18,7 +18,7 @@
 #include "recognition/global/vfh_view_database.hpp"
 #include "recognition/global/view_extent.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct DatasetView {
   recognition::ViewRecord record;
@@ -47,4 +47,4 @@ std::vector<DatasetView> read_dataset_views(
 /// The views that have a signature, as a database.
 recognition::VfhViewDatabase view_database(const std::vector<DatasetView>& views);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -5,7 +5,7 @@
 #include "core/cloud/organized_cloud.hpp"
 #include "render/frame/frame.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// Copies `frame`'s points into `cloud`, reusing its storage.
 inline void to_organized_cloud(const Frame& frame, core::OrganizedCloud& cloud) {
@@ -22,4 +22,4 @@ inline core::OrganizedCloud organized_cloud(const Frame& frame) {
   return cloud;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

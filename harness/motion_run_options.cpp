@@ -5,7 +5,7 @@
 
 #include "harness/usage.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 void MotionRunOptions::validate() const {
   const core::MotionOptions& m = motion;
@@ -75,4 +75,4 @@ nlohmann::json MotionRunOptions::json() const {
           {"normals", normals}};
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

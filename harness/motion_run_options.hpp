@@ -10,7 +10,7 @@
 #include "core/motion/motion_detection.hpp"
 #include "core/normals/normal_estimation.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct MotionRunOptions {
   core::MotionOptions motion;
@@ -28,4 +28,4 @@ struct MotionRunOptions {
   nlohmann::json json() const;
 };
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

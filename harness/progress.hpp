@@ -10,7 +10,7 @@
 
 #include "common/stopwatch.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 class Progress {
  public:
@@ -51,4 +51,4 @@ class Progress {
   bool shown_ = false;
 };
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -8,7 +8,7 @@
 #define KINSIM_SOURCE_DIR "."
 #endif
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 SceneSpec SceneOverrides::load() const {
   SceneSpec spec = scene.empty() ? parse_scene(default_scene_yaml(), default_scene_name(),
@@ -44,4 +44,4 @@ SceneSpec SceneOverrides::load() const {
   return spec;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

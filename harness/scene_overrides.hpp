@@ -7,7 +7,7 @@
 
 #include "render/scene/scene_spec.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct SceneOverrides {
   std::string scene;  ///< empty: the built-in default scene
@@ -21,4 +21,4 @@ struct SceneOverrides {
   SceneSpec load() const;
 };
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -1,6 +1,6 @@
 #include "harness/usage.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 std::string g_command_line;
@@ -18,4 +18,4 @@ void set_command_line(int argc, char** argv) {
   }
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// A user-facing failure: main prints "kinsim: <what>" and exits 1.
 class UsageError : public std::runtime_error {
@@ -17,4 +17,4 @@ class UsageError : public std::runtime_error {
 const std::string& command_line();
 void set_command_line(int argc, char** argv);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -6,7 +6,7 @@
 
 #include "harness/usage.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 recognition::VfhRecognizer load_vfh_model(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
@@ -45,4 +45,4 @@ core::VfhSignature query_signature(const recognition::VfhRecognizer& model,
   }
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -7,7 +7,7 @@
 #include "core/io/pcd_cloud.hpp"
 #include "recognition/global/vfh_recognizer.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// Reads MODEL; throws UsageError "MODEL: <cause>".
 recognition::VfhRecognizer load_vfh_model(const std::string& path);
@@ -22,4 +22,4 @@ core::VfhSignature query_signature(const recognition::VfhRecognizer& model,
                                    const Eigen::Vector3f& viewpoint, const std::string& what,
                                    int threads);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -2,7 +2,7 @@
 
 namespace kinsim::cli {
 
-void add_scene_overrides(CLI::App* cmd, SceneOverrides& o) {
+void add_scene_overrides(CLI::App* cmd, harness::SceneOverrides& o) {
   cmd->add_option("--sensor", o.sensor,
                   "Sensor preset: kinect-vga (640x480) or kinect-qvga (320x240)");
   cmd->add_option("--frames", o.frames, "Number of frames (overrides the scene's)");
@@ -13,7 +13,7 @@ void add_scene_overrides(CLI::App* cmd, SceneOverrides& o) {
                   "Noise profile (YAML, as `kinsim noise fit` writes it; overrides the scene's)");
 }
 
-void add_motion_options(CLI::App* cmd, MotionRunOptions& o) {
+void add_motion_options(CLI::App* cmd, harness::MotionRunOptions& o) {
   core::MotionOptions& m = o.motion;
   cmd->add_option("--sigma-factor", m.depth.sigma_factor,
                   "Depth threshold: multiples of the Kinect axial sigma (Nguyen et al. 2012)")

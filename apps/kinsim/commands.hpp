@@ -8,6 +8,9 @@
 
 namespace kinsim::cli {
 
+// Commands are thin bindings over the harness: its names read unqualified here.
+using namespace kinsim::harness;
+
 void add_render_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
 void add_bench_command(CLI::App& app);

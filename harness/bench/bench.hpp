@@ -8,7 +8,7 @@
 
 #include "harness/scene_overrides.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct BenchOptions {
   SceneOverrides scene;
@@ -51,4 +51,4 @@ nlohmann::json bench_motion(const BenchOptions& options);
 /// system's stages per frame, medians over the moving-ball sequence (--frames frames).
 nlohmann::json bench_pipeline(const BenchOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -24,7 +24,7 @@
 #include "harness/usage.hpp"
 #include "common/atomic_file.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -414,4 +414,4 @@ nlohmann::json bench_core(const CoreBenchOptions& o) {
   return out;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -9,7 +9,7 @@
 #include "render/sensor/noise_config.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -76,4 +76,4 @@ std::vector<CoreBenchInput> core_bench_inputs(const CoreBenchOptions& o) {
   return inputs;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

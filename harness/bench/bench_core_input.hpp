@@ -8,7 +8,7 @@
 #include "core/cloud/organized_cloud.hpp"
 #include "harness/bench/bench.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct CoreBenchInput {
   std::string sensor;  ///< kinect-vga or kinect-qvga
@@ -23,4 +23,4 @@ std::vector<CoreBenchInput> core_bench_inputs(const CoreBenchOptions& options);
 /// intrinsics refitted to the new grid.
 core::OrganizedCloud bin_half(const core::OrganizedCloud& cloud);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

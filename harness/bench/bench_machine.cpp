@@ -23,7 +23,7 @@
 #define KINSIM_SOURCE_DIR "."
 #endif
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -96,4 +96,4 @@ nlohmann::json machine_record(int threads) {
   return m;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

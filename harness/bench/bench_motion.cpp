@@ -17,7 +17,7 @@
 #include "harness/motion_run_options.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -92,4 +92,4 @@ nlohmann::json bench_motion(const BenchOptions& o) {
   return out;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

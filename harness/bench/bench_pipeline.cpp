@@ -12,7 +12,7 @@
 #include "harness/experiments/shapes/shape_classifiers.hpp"
 #include "harness/experiments/shapes/shape_truth.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 nlohmann::json bench_pipeline(const BenchOptions& o) {
   const std::vector<std::string> sensors =
@@ -65,4 +65,4 @@ nlohmann::json bench_pipeline(const BenchOptions& o) {
   return out;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

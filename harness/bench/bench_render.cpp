@@ -19,7 +19,7 @@
 #include "render/noise/noise_config_json.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -198,4 +198,4 @@ nlohmann::json bench_render(const BenchOptions& o) {
   return out;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

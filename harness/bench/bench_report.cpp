@@ -11,7 +11,7 @@
 #include "harness/usage.hpp"
 #include "common/atomic_file.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -132,4 +132,4 @@ json bench_all(const BenchAllOptions& o) {
   return bench;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -8,7 +8,7 @@
 
 #include "common/atomic_file.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 void run_bench(const BenchRunOptions& o) {
   const BenchOptions& bench = o.bench;
@@ -45,4 +45,4 @@ void run_bench(const BenchRunOptions& o) {
   if (!bench.json.empty()) write_file_atomic(bench.json, result.dump(2) + "\n");
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -6,7 +6,7 @@
 #include "harness/bench/bench.hpp"
 #include "harness/bench/bench_suite.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct BenchRunOptions {
   std::string suite = "render";   ///< render, core, motion, pipeline or all
@@ -19,4 +19,4 @@ struct BenchRunOptions {
 /// Runs the suite, prints its tables and writes the JSON file when one is named.
 void run_bench(const BenchRunOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

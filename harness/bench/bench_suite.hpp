@@ -12,7 +12,7 @@
 
 #include "harness/scene_overrides.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct BenchAllOptions {
   std::filesystem::path out = "out/bench";
@@ -54,4 +54,4 @@ void write_bench_report(const std::filesystem::path& dir, const nlohmann::json& 
 /// Runs every suite and writes the three files; returns bench.json's object.
 nlohmann::json bench_all(const BenchAllOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -6,7 +6,7 @@
 #include "harness/bench/bench.hpp"
 #include "harness/bench/bench_suite.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -147,4 +147,4 @@ const std::vector<BenchSuite>& bench_suites() {
   return suites;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -13,7 +13,7 @@
 
 #include "common/stopwatch.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct PclBaseline::Clouds {
   pcl::PointCloud<pcl::PointXYZ>::Ptr points = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
@@ -124,4 +124,4 @@ double PclBaseline::fpfh(float radius, int threads, std::vector<core::FpfhSignat
   return ms;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

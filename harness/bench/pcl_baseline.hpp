@@ -9,7 +9,7 @@
 #include "core/features/descriptors.hpp"
 #include "core/normals/normal_estimation.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// Each method runs one PCL compute() and returns its wall time in milliseconds; the results
 /// come back in the core's types (converted after the clock stops) so the bench can check that
@@ -41,4 +41,4 @@ class PclBaseline {
   std::unique_ptr<Clouds> clouds_;
 };
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct ExperimentOptions {
   std::filesystem::path out;  ///< DIR: the experiment may keep datasets and models under it
@@ -68,4 +68,4 @@ struct ExperimentRunOptions {
 /// for an unknown name or a missed target.
 void run_experiment(const ExperimentRunOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -23,7 +23,7 @@
 #include "recognition/global/vfh_recognizer.hpp"
 #include "recognition/global/view_extent.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -423,4 +423,4 @@ ExperimentResult run_caran_experiment(const ExperimentOptions& options) {
   return r;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -14,7 +14,7 @@
 #include "harness/experiments/shapes/shape_classifiers.hpp"
 #include "harness/experiments/shapes/shape_truth.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -105,4 +105,4 @@ ExperimentResult run_online_experiment(const ExperimentOptions& o) {
   return r;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

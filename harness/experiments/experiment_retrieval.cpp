@@ -20,7 +20,7 @@
 #include "recognition/global/vfh_recognizer.hpp"
 #include "recognition/global/view_retrieval.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -440,4 +440,4 @@ ExperimentResult run_retrieval_experiment(const ExperimentOptions& options) {
   return r;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -12,7 +12,7 @@
 #include "harness/experiments/shapes/shape_truth.hpp"
 #include "recognition/evaluation/confusion_matrix.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -150,4 +150,4 @@ ExperimentResult run_shapes_experiment(const ExperimentOptions& o) {
   return r;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -20,7 +20,7 @@
 #include "recognition/segmentation/segmentation.hpp"
 #include "recognition/temporal/temporal_validation.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -566,4 +566,4 @@ ExperimentResult run_tabletop_experiment(const ExperimentOptions& options) {
   return r;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

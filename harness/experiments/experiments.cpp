@@ -11,7 +11,7 @@
 #include "harness/usage.hpp"
 #include "common/atomic_file.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 const std::vector<ExperimentDefinition>& experiments() {
   static const std::vector<ExperimentDefinition> table = {
@@ -78,4 +78,4 @@ void run_experiment(const ExperimentRunOptions& args) {
   if (!result.met) throw UsageError("experiment " + args.name + " missed a target");
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

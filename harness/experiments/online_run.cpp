@@ -6,7 +6,7 @@
 #include "harness/frame_cloud.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 double median_ms(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -42,4 +42,4 @@ OnlineRun run_online_sequence(const SceneSpec& spec, int expected,
   return run;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

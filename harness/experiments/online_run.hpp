@@ -11,7 +11,7 @@
 #include "render/frame/frame.hpp"
 #include "render/scene/scene_spec.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct OnlineFrameTimes {
   double render = 0;  ///< ms: ray cast (SequenceRenderer::render without the noise)
@@ -37,4 +37,4 @@ OnlineRun run_online_sequence(const SceneSpec& spec, int expected,
 
 double median_ms(std::vector<double> v);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

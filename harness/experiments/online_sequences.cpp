@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -79,4 +79,4 @@ SceneSpec online_scene(const OnlineSequence& sequence, const std::string& sensor
   return spec;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -8,7 +8,7 @@
 
 #include "render/scene/scene_spec.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct OnlineSequence {
   std::string name;         ///< "ball", "cylinder", ...
@@ -22,4 +22,4 @@ std::vector<OnlineSequence> online_sequences(int frames);
 /// The sequence's scene for `sensor` ("kinect-qvga" or "kinect-vga"), noise on.
 SceneSpec online_scene(const OnlineSequence& sequence, const std::string& sensor);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -6,7 +6,7 @@
 #include "harness/progress.hpp"
 #include "common/atomic_file.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 std::vector<DatasetView> rendered_views(const ExperimentOptions& options, const std::string& name,
                                         const std::string& spec_yaml,
@@ -34,4 +34,4 @@ std::vector<DatasetView> rendered_views(const ExperimentOptions& options, const 
                             });
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

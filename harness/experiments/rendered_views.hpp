@@ -9,7 +9,7 @@
 #include "harness/dataset_views.hpp"
 #include "harness/experiments/experiment.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// Writes options.out/NAME.yaml, renders it into options.out/NAME (kept samples are reused),
 /// and describes every sample with `descriptor`.
@@ -17,4 +17,4 @@ std::vector<DatasetView> rendered_views(const ExperimentOptions& options, const 
                                         const std::string& spec_yaml,
                                         const recognition::ObjectVfhOptions& descriptor = {});
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

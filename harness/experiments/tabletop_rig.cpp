@@ -7,7 +7,7 @@
 #include "render/mesh/primitives.hpp"
 #include "render/scene/scene_spec.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -103,4 +103,4 @@ const Frame& TableRig::render(int index, double azimuth, double elevation, doubl
   return frame_;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

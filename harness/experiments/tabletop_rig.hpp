@@ -17,7 +17,7 @@
 #include "render/noise/noise_model.hpp"
 #include "render/scene/world.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// An object on the table: generator name (procedural/ household objects), seed, and
 /// where it stands in the table's frame (x away from the camera's start, y left, on the top).
@@ -56,4 +56,4 @@ class TableRig {
   std::vector<Eigen::Isometry3d> item_poses_;
 };
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -31,7 +31,7 @@
 #define KINSIM_SOURCE_DIR "."
 #endif
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -274,4 +274,4 @@ std::vector<GoldenCase> descriptor_cases() {
                           })};
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -8,7 +8,7 @@
 #include "harness/experiments/experiment.hpp"
 #include "harness/golden/golden_case.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 GoldenCase experiment_case(const std::string& name, bool fast, double accuracy,
                            std::function<void(const std::filesystem::path&, int)> run) {
@@ -60,4 +60,4 @@ std::vector<GoldenCase> experiment_cases() {
   return cases;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -19,7 +19,7 @@
 #define KINSIM_SOURCE_DIR "."
 #endif
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -130,4 +130,4 @@ std::vector<GoldenCase> frame_hash_cases() {
   return {frame_case("kinect-qvga", "qvga", true), frame_case("kinect-vga", "vga", false)};
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -13,7 +13,7 @@
 
 #include "harness/golden/golden_compare.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// What a case's computation may use.
 struct GoldenRun {
@@ -52,4 +52,4 @@ std::vector<GoldenCase> experiment_cases();
 GoldenCase experiment_case(const std::string& name, bool fast, double accuracy,
                            std::function<void(const std::filesystem::path& dir, int threads)> run);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

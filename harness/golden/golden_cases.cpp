@@ -2,7 +2,7 @@
 
 #include "harness/golden/golden_case.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 std::vector<GoldenCase> golden_cases() {
   std::vector<GoldenCase> all;
@@ -12,4 +12,4 @@ std::vector<GoldenCase> golden_cases() {
   return all;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <utility>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -165,4 +165,4 @@ std::optional<GoldenDifference> experiment_difference(const json& golden, const 
   return std::nullopt;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// |now - golden| <= max(absolute, relative * |golden|).
 struct Tolerance {
@@ -64,4 +64,4 @@ std::optional<GoldenDifference> experiment_difference(const nlohmann::json& gold
 /// compared.
 inline constexpr const char* kGoldenRecordKey = "golden";
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

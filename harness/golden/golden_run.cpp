@@ -20,7 +20,7 @@
 #define KINSIM_VERSION "0.0.0"
 #endif
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -149,4 +149,4 @@ void run_golden_list(const GoldenOptions& a) {
                 c.what.c_str());
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct GoldenOptions {
   bool fast = false;  ///< only the fast cases
@@ -22,4 +22,4 @@ void run_golden_update(const GoldenOptions& options);
 /// Prints the selected cases.
 void run_golden_list(const GoldenOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

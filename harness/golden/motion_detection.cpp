@@ -10,7 +10,7 @@
 #include "harness/scene_overrides.hpp"
 #include "harness/validation/motion_validation.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 std::vector<GoldenCase> motion_detection_cases() {
   GoldenCase c;
@@ -47,4 +47,4 @@ std::vector<GoldenCase> motion_detection_cases() {
   return {c};
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

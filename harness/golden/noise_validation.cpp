@@ -8,7 +8,7 @@
 #include "harness/golden/golden_case.hpp"
 #include "harness/validation/noise_validation.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 std::vector<GoldenCase> noise_validation_cases() {
   GoldenCase c;
@@ -27,4 +27,4 @@ std::vector<GoldenCase> noise_validation_cases() {
   return {c};
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -79,4 +79,4 @@ void draw_box(Picture& picture, int u0, int v0, int u1, int v1, Colour colour, i
   }
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -8,7 +8,7 @@
 
 #include "render/io/preview.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 using Colour = std::array<std::uint8_t, 3>;
 
@@ -20,4 +20,4 @@ void draw_text(Picture& picture, int x, int y, const std::string& text, Colour c
 /// The outline of the box [u0, u1] x [v0, v1] (inclusive), `thickness` pixels wide. Clipped.
 void draw_box(Picture& picture, int u0, int v0, int u1, int v1, Colour colour, int thickness = 2);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -100,4 +100,4 @@ Picture motion_truth_picture(const std::vector<float>& depth,
   return p;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -9,7 +9,7 @@
 
 #include "render/io/preview.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// Each unit normal n as the colour (n + 1) / 2 (x red, y green, z blue; optical frame, so
 /// surfaces facing the sensor are dark blue-ish); black where the normal is NaN.
@@ -28,4 +28,4 @@ Picture motion_truth_picture(const std::vector<float>& depth,
                              const std::vector<std::uint8_t>& truth, int width, int height,
                              float near, float far);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

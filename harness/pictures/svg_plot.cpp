@@ -6,7 +6,7 @@
 #include <limits>
 #include <sstream>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 std::string xml_escape(const std::string& s) {
   std::string out;
@@ -139,4 +139,4 @@ std::string Plot::svg(int width, int height) const {
   return o.str();
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// `s` with <, > and & written as entities: safe as SVG or HTML text.
 std::string xml_escape(const std::string& s);
@@ -30,4 +30,4 @@ struct Plot {
   std::string svg(int width = 820, int height = 440) const;
 };
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -12,7 +12,7 @@
 #include "harness/vfh_model_file.hpp"
 #include "recognition/segmentation/segmentation.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -68,4 +68,4 @@ void run_classify(const ClassifyOptions& a) {
   std::printf("%s\n", out.dump(2).c_str());
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

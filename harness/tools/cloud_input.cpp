@@ -5,7 +5,7 @@
 #include "harness/tools/cloud_tools.hpp"
 #include "harness/usage.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 core::PcdCloud read_input_cloud(const std::string& path) {
   if (!std::filesystem::exists(path)) throw UsageError(path + ": no such file");
@@ -25,4 +25,4 @@ void check_unorganized_size(const core::PcdCloud& pcd, const std::string& path,
   throw UsageError(msg.str());
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

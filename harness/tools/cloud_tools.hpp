@@ -9,7 +9,7 @@
 #include "core/io/pcd_cloud.hpp"
 #include "harness/motion_run_options.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// Unorganized clouds are searched by brute force (every point per query); above this size that
 /// takes minutes, so such clouds are refused instead.
@@ -52,4 +52,4 @@ struct MotionPairOptions {
 /// moving.pcd and preview.png.
 void run_motion(const MotionPairOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

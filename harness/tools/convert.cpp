@@ -10,7 +10,7 @@
 #include "render/mesh/mesh_import.hpp"
 #include "render/mesh/surface_sampling.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 void run_convert(const ConvertOptions& a) {
   const std::filesystem::path out(a.out);
@@ -30,4 +30,4 @@ void run_convert(const ConvertOptions& a) {
   std::printf("wrote %zu points to %s\n", points.size(), a.out.c_str());
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -10,7 +10,7 @@
 #include "harness/tools/scene_tools.hpp"
 #include "harness/usage.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -70,4 +70,4 @@ void run_dataset(const DatasetOptions& a) {
   run_generate(a);
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -21,7 +21,7 @@
 #include "render/sequence/sequence_renderer.hpp"
 #include "render/sequence/sequence_writer.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -133,4 +133,4 @@ void run_online_demo(const DemoOptions& a) {
               out.string().c_str());
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

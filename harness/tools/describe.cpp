@@ -16,7 +16,7 @@
 #include "harness/tools/cloud_tools.hpp"
 #include "harness/usage.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -127,4 +127,4 @@ void run_describe(const DescribeOptions& a) {
   }
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

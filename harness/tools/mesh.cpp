@@ -9,7 +9,7 @@
 #include "procedural/procedural_model.hpp"
 #include "render/io/mesh_export.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 void run_mesh(const MeshOptions& a) {
   if (a.seed < 0) throw UsageError("--seed must be >= 0");
@@ -31,4 +31,4 @@ void run_mesh(const MeshOptions& a) {
               m.triangles.size(), size.x(), size.y(), size.z(), a.out.c_str());
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// `kinsim train SPEC --out MODEL`: the SVM and chi-square nearest-view recognizers.
 struct TrainOptions {
@@ -37,4 +37,4 @@ struct RecognizeOptions {
 };
 void run_recognize(const RecognizeOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

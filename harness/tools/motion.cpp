@@ -20,7 +20,7 @@
 #include "render/io/pcd_io.hpp"
 #include "render/io/png_io.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -123,4 +123,4 @@ void run_motion(const MotionPairOptions& a) {
       r.moving_pixels, r.regions.size(), r.moving_points.size(), a.out.c_str());
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -8,7 +8,7 @@
 #include "harness/tools/cloud_tools.hpp"
 #include "harness/usage.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 void run_normals(const NormalsOptions& a) {
   if (!(a.radius > 0.0f)) throw UsageError("--radius must be > 0 (metres)");
@@ -39,4 +39,4 @@ void run_normals(const NormalsOptions& a) {
   }
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

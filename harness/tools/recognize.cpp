@@ -19,7 +19,7 @@
 #include "harness/vfh_model_file.hpp"
 #include "recognition/global/view_retrieval.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 void run_recognize(const RecognizeOptions& a) {
   if (a.k < 1) throw UsageError("--k must be >= 1");
@@ -100,4 +100,4 @@ void run_recognize(const RecognizeOptions& a) {
   std::printf("%s\n", out.dump(2).c_str());
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -10,7 +10,7 @@
 #include "render/sequence/sequence_renderer.hpp"
 #include "render/sequence/sequence_writer.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -53,4 +53,4 @@ void run_render(const RenderCommandOptions& a) {
               spec.sensor.height, spec.file.c_str(), a.out.c_str());
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

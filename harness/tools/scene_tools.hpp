@@ -6,7 +6,7 @@
 
 #include "harness/scene_overrides.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// `kinsim render SCENE --out DIR`: the scene's frames in the kinsim or TUM layout.
 struct RenderCommandOptions {
@@ -51,4 +51,4 @@ struct DemoOptions {
 void run_demo(const DemoOptions& options);
 void run_online_demo(const DemoOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -18,7 +18,7 @@
 #include "recognition/global/vfh_recognizer.hpp"
 #include "common/atomic_file.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 void run_train(const TrainOptions& a) {
   if (a.out.empty()) throw UsageError("train: --out MODEL is required");
@@ -91,4 +91,4 @@ void run_train(const TrainOptions& a) {
   std::printf("%s\n", summary.dump(2).c_str());
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -17,7 +17,7 @@
 #include "common/atomic_file.hpp"
 #include "render/io/png_io.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -137,4 +137,4 @@ void run_validate_motion(const ValidateMotionOptions& a) {
                              "/report.json)");
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

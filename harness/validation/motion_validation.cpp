@@ -8,7 +8,7 @@
 #include "core/motion/motion_normals.hpp"
 #include "harness/frame_cloud.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -105,4 +105,4 @@ MotionValidation validate_motion(SequenceRenderer& renderer, const MotionValidat
   return v;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

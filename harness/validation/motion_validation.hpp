@@ -16,7 +16,7 @@
 #include "render/frame/frame.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct MotionValidationOptions {
   core::MotionOptions motion;
@@ -81,4 +81,4 @@ struct ValidateMotionOptions {
 /// or recall misses its target.
 void run_validate_motion(const ValidateMotionOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

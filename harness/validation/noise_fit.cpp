@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// A real-valued parameter at `field` of the config.
 template <typename Field>
@@ -100,4 +100,4 @@ NoiseFit fit_noise(const std::vector<std::string>& files, const NoiseConfig& sta
   return fit;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -11,7 +11,7 @@
 #include "harness/validation/real_validation.hpp"
 #include "render/sensor/noise_config.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// One free parameter: how to read and set it in a config, and the range it is searched in.
 /// Searched on a log scale (every parameter is a positive scale); an integer one (`step` > 0)
@@ -46,4 +46,4 @@ struct NoiseFit {
 NoiseFit fit_noise(const std::vector<std::string>& files, const NoiseConfig& start,
                    const NoiseFitOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

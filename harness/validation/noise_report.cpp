@@ -19,7 +19,7 @@
 #include "render/io/preview.hpp"
 #include "render/noise/noise_config_json.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -369,4 +369,4 @@ nlohmann::json noise_validation_report(const NoiseValidation& r) {
   return j;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

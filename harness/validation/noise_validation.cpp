@@ -18,7 +18,7 @@
 #define KINSIM_SOURCE_DIR "."
 #endif
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -378,4 +378,4 @@ NoiseValidation validate_noise(int threads) {
   return r;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -12,7 +12,7 @@
 #include "render/sensor/noise_config.hpp"
 #include "render/sensor/sensor_model.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// One pass/fail check: |measured - expected| <= tolerance (times |expected| when relative).
 struct NoiseCriterion {
@@ -107,4 +107,4 @@ struct ValidateNoiseOptions {
 /// criterion fails.
 void run_validate_noise(const ValidateNoiseOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

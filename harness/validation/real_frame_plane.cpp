@@ -5,7 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -150,4 +150,4 @@ FramePlane fit_dominant_plane(const core::OrganizedCloud& cloud, const PlaneFitO
   return out;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

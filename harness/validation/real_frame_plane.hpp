@@ -10,7 +10,7 @@
 
 #include "core/cloud/organized_cloud.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// normal . p + offset = 0, unit normal facing the sensor origin (offset >= 0).
 struct PlaneFit {
@@ -61,4 +61,4 @@ struct FramePlane {
 /// RANSAC, two least-squares refinements on the inliers, then the mask.
 FramePlane fit_dominant_plane(const core::OrganizedCloud& cloud, const PlaneFitOptions& options);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

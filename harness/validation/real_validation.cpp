@@ -17,7 +17,7 @@
 #include "render/scene/scene_spec.hpp"
 #include "render/sequence/sequence_renderer.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -508,4 +508,4 @@ nlohmann::json real_validation_json(const RealValidation& validation) {
           {"passed", validation.passed()}};
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -26,7 +26,7 @@ namespace kinsim {
 class SequenceRenderer;
 }
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// A real frame that cannot be validated: the message names the file and the cause.
 class RealFrameError : public std::runtime_error {
@@ -200,4 +200,4 @@ double real_validation_loss(const RealValidation& validation);
 /// the command line.
 nlohmann::json real_validation_json(const RealValidation& validation);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

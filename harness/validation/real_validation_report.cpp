@@ -9,7 +9,7 @@
 #include "common/atomic_file.hpp"
 #include "harness/pictures/svg_plot.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -215,4 +215,4 @@ void print_real_validation_table(const RealValidation& r, std::FILE* out) {
   }
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

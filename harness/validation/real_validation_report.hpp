@@ -8,7 +8,7 @@
 
 #include "harness/validation/real_validation.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// result.md: per frame the plane, a table per band and the verdicts, with the plots.
 std::string real_validation_markdown(const RealValidation& validation);
@@ -25,4 +25,4 @@ void write_real_validation_report(const RealValidation& validation,
 /// angle, real against simulated, then the verdicts.
 void print_real_validation_table(const RealValidation& validation, std::FILE* out);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -8,11 +8,11 @@
 
 namespace {
 
-using kinsim::cli::exact_rule;
-using kinsim::cli::experiment_difference;
-using kinsim::cli::first_difference;
-using kinsim::cli::hashed_difference;
-using kinsim::cli::tolerance_rule;
+using kinsim::harness::exact_rule;
+using kinsim::harness::experiment_difference;
+using kinsim::harness::first_difference;
+using kinsim::harness::hashed_difference;
+using kinsim::harness::tolerance_rule;
 using nlohmann::json;
 
 TEST(GoldenCompare, ExactNamesTheFirstDifferingPath) {

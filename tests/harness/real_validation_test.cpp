@@ -12,9 +12,9 @@
 
 namespace {
 
-using kinsim::cli::BandComparison;
-using kinsim::cli::BandStatistics;
-using kinsim::cli::FrameComparison;
+using kinsim::harness::BandComparison;
+using kinsim::harness::BandStatistics;
+using kinsim::harness::FrameComparison;
 using kinsim::core::OrganizedCloud;
 
 /// A QVGA grid (f = 290) whose pixel (u, v) holds depth(u, v) along its ray.
@@ -42,13 +42,13 @@ TEST(RealFramePlane, RecoversTheNormalAndOffsetOfAKnownPlane) {
     const Eigen::Vector3d ray((u - 159.5) / 290.0, (v - 119.5) / 290.0, 1.0);
     return float(-d / n.dot(ray) + noise(rng));
   });
-  const kinsim::cli::FramePlane fp = kinsim::cli::fit_dominant_plane(cloud, {});
+  const kinsim::harness::FramePlane fp = kinsim::harness::fit_dominant_plane(cloud, {});
   EXPECT_LT(std::acos(std::min(1.0, fp.plane.normal.dot(n))) * 180 / M_PI, 0.3);
   EXPECT_NEAR(fp.plane.offset, d, 0.002);
   EXPECT_GT(fp.mask_pixels, int(0.95 * 0.75 * 320 * 240));
   EXPECT_LT(fp.mask_pixels, int(0.75 * 320 * 240) + 400);  // not the box
   // Seeded: the same seed gives the same plane.
-  const kinsim::cli::FramePlane again = kinsim::cli::fit_dominant_plane(cloud, {});
+  const kinsim::harness::FramePlane again = kinsim::harness::fit_dominant_plane(cloud, {});
   EXPECT_EQ(again.plane.normal, fp.plane.normal);
   EXPECT_EQ(again.mask, fp.mask);
 }
@@ -69,7 +69,7 @@ TEST(RealValidation, BandStatisticsOfAMovingAverageResidual) {
   });
   std::vector<int> pixels(cloud.size());
   for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = int(i);
-  const BandStatistics s = kinsim::cli::measure_band(cloud, pixels, Eigen::Vector3d(0, 0, -1), {});
+  const BandStatistics s = kinsim::harness::measure_band(cloud, pixels, Eigen::Vector3d(0, 0, -1), {});
   EXPECT_NEAR(s.sigma, sigma, 0.05 * sigma);
   for (int k : {1, 2, 4, 6, 8, 16, 32})
     EXPECT_NEAR(s.acf_rows[k - 1], k < L ? double(L - k) / L : 0.0, 0.03) << "lag " << k;
@@ -85,7 +85,7 @@ TEST(RealValidation, LevelSpacingOfQuantizedDepths) {
     for (int k = 0; k < 30; ++k) depths.push_back(1.0 + 0.0025 * level);
   depths.push_back(1.0011);  // a level seen once does not count
   int levels = 0;
-  EXPECT_NEAR(kinsim::cli::level_spacing(depths, 20, &levels), 0.0025, 1e-9);
+  EXPECT_NEAR(kinsim::harness::level_spacing(depths, 20, &levels), 0.0025, 1e-9);
   EXPECT_EQ(levels, 10);
 }
 
@@ -93,16 +93,16 @@ TEST(RealValidation, IdenticalStatisticsPassWithZeroLoss) {
   BandStatistics s;
   s.count = 5000, s.sigma = 0.003, s.spacing = 0.002, s.levels = 9;
   s.normal_angle = {3.0, 2.0, 1.5};
-  s.acf_rows.assign(kinsim::cli::kMaxLag, 0.5);
+  s.acf_rows.assign(kinsim::harness::kMaxLag, 0.5);
   s.acf_cols = s.acf_rows;
   FrameComparison f;
   f.bands.push_back(BandComparison{1.0, 1.1, s, s, 1.0, 1.0, true});
-  f.verdicts = kinsim::cli::frame_verdicts(f.bands);
+  f.verdicts = kinsim::harness::frame_verdicts(f.bands);
   EXPECT_TRUE(f.verdicts.passed());
-  EXPECT_DOUBLE_EQ(kinsim::cli::real_frame_loss(f), 0.0);
+  EXPECT_DOUBLE_EQ(kinsim::harness::real_frame_loss(f), 0.0);
   f.bands[0].sigma_ratio = 2.0;
-  EXPECT_FALSE(kinsim::cli::frame_verdicts(f.bands).sigma);
-  EXPECT_NEAR(kinsim::cli::real_frame_loss(f), std::log(2.0) * std::log(2.0), 1e-12);
+  EXPECT_FALSE(kinsim::harness::frame_verdicts(f.bands).sigma);
+  EXPECT_NEAR(kinsim::harness::real_frame_loss(f), std::log(2.0) * std::log(2.0), 1e-12);
 }
 
 }  // namespace

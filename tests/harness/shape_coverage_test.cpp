@@ -10,7 +10,7 @@
 
 namespace {
 
-using kinsim::cli::covering_shape_seeds;
+using kinsim::harness::covering_shape_seeds;
 using kinsim::procedural::ShapeClass;
 
 /// The instance's bounding-box extents.

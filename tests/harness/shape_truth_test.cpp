@@ -10,7 +10,7 @@ namespace {
 
 using kinsim::Frame;
 using kinsim::SensorModel;
-using kinsim::cli::shape_truth;
+using kinsim::harness::shape_truth;
 using kinsim::procedural::ShapeClass;
 
 constexpr std::uint16_t kObject = 1;

@@ -43,7 +43,7 @@ TEST(BackgroundSubtraction, FindsTheDefaultScenesBall) {
   for (const int index : {0, 15}) {
     const Frame frame = render_default(index, true);
     const std::vector<std::uint8_t> mask =
-        foreground_mask(cli::organized_cloud(background), cli::organized_cloud(frame), {});
+        foreground_mask(harness::organized_cloud(background), harness::organized_cloud(frame), {});
     std::size_t hits = 0, flagged = 0, truth = 0;
     for (std::size_t i = 0; i < mask.size(); ++i) {
       const bool is_ball = frame.instance_id[i] == ball && frame.points[i].allFinite();
@@ -65,13 +65,13 @@ TEST(BackgroundSubtraction, EmptySceneAgainstItselfIsBackground) {
   // Two captures of the empty room (frames 0 and 20: different noise, nothing moved).
   const Frame a = render_default(0, false), b = render_default(20, false);
   const std::vector<std::uint8_t> mask =
-      foreground_mask(cli::organized_cloud(a), cli::organized_cloud(b), {});
+      foreground_mask(harness::organized_cloud(a), harness::organized_cloud(b), {});
   EXPECT_EQ(std::count(mask.begin(), mask.end(), 1), 0);
 }
 
 TEST(BackgroundSubtraction, SameMaskForAnyThreadCount) {
-  const core::OrganizedCloud bg = cli::organized_cloud(render_default(0, false));
-  const core::OrganizedCloud f = cli::organized_cloud(render_default(5, true));
+  const core::OrganizedCloud bg = harness::organized_cloud(render_default(0, false));
+  const core::OrganizedCloud f = harness::organized_cloud(render_default(5, true));
   BackgroundOptions one, two;
   one.threads = 1, two.threads = 2;
   EXPECT_EQ(foreground_mask(bg, f, one), foreground_mask(bg, f, two));

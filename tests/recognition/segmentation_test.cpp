@@ -63,7 +63,7 @@ SegmentationOptions on_table() {
 
 TEST(Segmentation, TabletopObjectsAreOneClusterEach) {
   const Tabletop& t = tabletop();
-  const Segmentation s = segment_objects(cli::organized_cloud(t.frame), on_table());
+  const Segmentation s = segment_objects(harness::organized_cloud(t.frame), on_table());
   ASSERT_TRUE(s.plane.has_value());
   EXPECT_EQ(majority(t.frame, s.plane_indices).first, t.table);
   EXPECT_GT(majority(t.frame, s.plane_indices).second, 0.9);
@@ -83,7 +83,7 @@ TEST(Segmentation, TabletopObjectsAreOneClusterEach) {
 
 TEST(Segmentation, ClusterCentroidAndBoundsAreThoseOfItsPoints) {
   const Tabletop& t = tabletop();
-  const Segmentation s = segment_objects(cli::organized_cloud(t.frame), on_table());
+  const Segmentation s = segment_objects(harness::organized_cloud(t.frame), on_table());
   for (const ObjectCluster& c : s.clusters) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (const std::uint32_t i : c.indices) {
@@ -98,7 +98,7 @@ TEST(Segmentation, ClusterCentroidAndBoundsAreThoseOfItsPoints) {
 
 TEST(Segmentation, WithoutThePrismTheWallIsAClusterToo) {
   const Tabletop& t = tabletop();
-  const Segmentation s = segment_objects(cli::organized_cloud(t.frame), SegmentationOptions{});
+  const Segmentation s = segment_objects(harness::organized_cloud(t.frame), SegmentationOptions{});
   EXPECT_GT(s.clusters.size(), t.objects.size());
   std::set<int> ids;
   for (const ObjectCluster& c : s.clusters) ids.insert(majority(t.frame, c.indices).first);
@@ -106,7 +106,7 @@ TEST(Segmentation, WithoutThePrismTheWallIsAClusterToo) {
 }
 
 TEST(Segmentation, SameResultForAnyThreadCountAndRun) {
-  const core::OrganizedCloud cloud = cli::organized_cloud(tabletop().frame);
+  const core::OrganizedCloud cloud = harness::organized_cloud(tabletop().frame);
   SegmentationOptions o = on_table();
   o.threads = 1;
   const Segmentation a = segment_objects(cloud, o);
@@ -134,7 +134,7 @@ std::pair<double, double> off_table_top(const Eigen::Vector4f& plane) {
 }
 
 TEST(Segmentation, SeedPicksTheSamplesNotTheAnswer) {
-  const core::OrganizedCloud cloud = cli::organized_cloud(tabletop().frame);
+  const core::OrganizedCloud cloud = harness::organized_cloud(tabletop().frame);
   SegmentationOptions o = on_table();
   const Segmentation a = segment_objects(cloud, o);
   o.seed = 987654321987ull;
@@ -225,7 +225,7 @@ TEST(Segmentation, ImageWindowSearchGivesTheKdTreesClusters) {
   // The VGA frame with the prism at the default and at a wide tolerance, and without it (then
   // the wall and floor are clusters too, near and far): PCL's kd-tree and the window search
   // must link exactly the same points.
-  const core::OrganizedCloud cloud = cli::organized_cloud(tabletop().frame);
+  const core::OrganizedCloud cloud = harness::organized_cloud(tabletop().frame);
   for (const bool prism : {true, false})
     for (const double tolerance : {0.02, 0.05}) {
       if (!prism && tolerance > 0.02) continue;  // the kd-tree takes long on the whole room
@@ -246,7 +246,7 @@ TEST(Segmentation, ImageWindowSearchGivesTheKdTreesClusters) {
 }
 
 TEST(Segmentation, ImageWindowSearchKeepsTheSizeLimits) {
-  const core::OrganizedCloud cloud = cli::organized_cloud(tabletop().frame);
+  const core::OrganizedCloud cloud = harness::organized_cloud(tabletop().frame);
   SegmentationOptions o = on_table();
   o.min_cluster_size = 1;
   const Segmentation all = segment_objects(cloud, o);
@@ -270,7 +270,7 @@ TEST(Segmentation, ImageWindowSearchKeepsTheSizeLimits) {
 TEST(Segmentation, PlaneFromASampleIsTheTableTopAsFromAllPoints) {
   // A VGA frame has about 300 000 points; RANSAC on 20 000 of them must find the table top as
   // well as RANSAC on all of them, and the same objects on it.
-  const core::OrganizedCloud cloud = cli::organized_cloud(tabletop().frame);
+  const core::OrganizedCloud cloud = harness::organized_cloud(tabletop().frame);
   SegmentationOptions o = on_table();
   const Segmentation sampled = segment_objects(cloud, o);
   o.plane_samples = 0;

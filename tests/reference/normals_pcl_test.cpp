@@ -165,7 +165,7 @@ OrganizedCloud noisy_rendered(const std::string& scene) {
       kinsim::load_scene(std::string(KINSIM_SOURCE_DIR) + "/scenes/" + scene + ".yaml");
   spec.sensor = *kinsim::SensorModel::preset("kinect-vga");
   spec.noise = *kinsim::NoiseConfig::preset("kinect");
-  return kinsim::cli::organized_cloud(kinsim::SequenceRenderer(spec).render(0));
+  return kinsim::harness::organized_cloud(kinsim::SequenceRenderer(spec).render(0));
 }
 
 TEST(NormalsPcl, NoisyRenderedDefaultSceneMatchesNormalEstimation) {

@@ -2,7 +2,7 @@
 
 #include "harness/experiments/shapes/shape_truth.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 ShapeSamples balance_classes(const ShapeSamples& samples, int classes, int per_class) {
   std::vector<std::vector<int>> rows(static_cast<std::size_t>(classes));
@@ -131,4 +131,4 @@ recognition::SvmClassifier train_online_classifier(const recognition::OnlinePipe
       balance_classes(samples, int(shape_class_names().size()), quick ? 150 : 600), t);
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -11,7 +11,7 @@
 #include "recognition/local/cluster_classifier.hpp"
 #include "recognition/svm/svm_classifier.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 struct ShapeTrainingOptions {
   /// Training rows kept per class (evenly spread): planes are plentiful (every plate and cap
@@ -69,4 +69,4 @@ recognition::SvmClassifier train_online_classifier(
     const recognition::OnlinePipelineOptions& o, int threads, bool quick = false,
     const SensorModel& sensor = SensorModel::kinect_qvga());
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 std::vector<std::uint64_t> covering_shape_seeds(procedural::ShapeClass shape, int count,
                                                 std::uint64_t first_seed, int pool) {
@@ -37,4 +37,4 @@ std::vector<std::uint64_t> covering_shape_seeds(procedural::ShapeClass shape, in
   return seeds;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -8,7 +8,7 @@
 
 #include "procedural/shape_classes.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// `count` seeds of `shape` from the pool [first_seed, first_seed + pool) that span the
 /// generator's sizes and proportions: farthest-point selection (from the pool's first seed) on
@@ -19,4 +19,4 @@ namespace kinsim::cli {
 std::vector<std::uint64_t> covering_shape_seeds(procedural::ShapeClass shape, int count,
                                                 std::uint64_t first_seed, int pool);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -10,7 +10,7 @@
 #include "render/noise/counter_rng.hpp"
 #include "render/noise/noise_model.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -113,4 +113,4 @@ recognition::OnlinePipelineOptions default_online_options(int threads) {
   return o;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -14,7 +14,7 @@
 #include "recognition/svm/feature_rows.hpp"
 #include "render/sensor/sensor_model.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// One instance and the views of it.
 struct ShapeInstanceViews {
@@ -55,4 +55,4 @@ recognition::FeatureRows feature_columns(const recognition::FeatureRows& rows, s
 /// (as `kinsim validate-motion` runs), PFH+FPFH+curvature at 4 cm, 64 signatures.
 recognition::OnlinePipelineOptions default_online_options(int threads);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 namespace {
 
@@ -101,4 +101,4 @@ std::vector<int> shape_truth(const Frame& clean, ShapeClass shape,
   return truth;
 }
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness

@@ -28,7 +28,7 @@
 #include "procedural/shape_classes.hpp"
 #include "render/frame/frame.hpp"
 
-namespace kinsim::cli {
+namespace kinsim::harness {
 
 /// The classes in ShapeClass order: plane, corner, edge, cylinder, sphere, cone, torus.
 const std::vector<std::string>& shape_class_names();
@@ -40,4 +40,4 @@ std::vector<int> shape_truth(const Frame& clean, procedural::ShapeClass shape,
                              const Eigen::AlignedBox3d& bounds, float radius,
                              std::uint16_t object_label);
 
-}  // namespace kinsim::cli
+}  // namespace kinsim::harness
