@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
+#include <sstream>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -139,29 +141,67 @@ TriangleMesh assimp_mesh(const aiMesh& in, const aiScene* scene, AssimpTextures&
   return mesh;
 }
 
+/// Reads the next token of an OFF file, skipping '#' comments to the end of their line.
+bool off_token(std::istream& in, std::string& token) {
+  while (in >> token) {
+    if (token[0] != '#') return true;
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return false;
+}
+
 /// Assimp's OFF reader reserves whatever the header's counts ask for, so a corrupt count costs
-/// gigabytes before it fails. Each vertex line holds at least 6 bytes and each face line 8.
-void check_off_counts(const fs::path& file) {
+/// gigabytes before it fails, and it quietly keeps faces whose indices point past the vertices.
+/// ASCII OFF is checked first: counts against the file size (each vertex line holds at least 6
+/// bytes and each face line 8), then every face's indices against the vertex count.
+void check_off(const fs::path& file) {
   std::ifstream in(file);
-  std::string magic;
+  std::string token;
+  if (!off_token(in, token)) return;
+  if (token.find("OFF") == std::string::npos || token.find("BINARY") != std::string::npos) return;
+  if (token.size() > 3 && token.compare(token.size() - 3, 3, "OFF") != 0) return;
   double vertices = 0.0, faces = 0.0;
-  in >> magic;
-  if (magic.find("OFF") == std::string::npos || magic.find("BINARY") != std::string::npos) return;
-  if (magic.size() > 3 && magic.compare(magic.size() - 3, 3, "OFF") != 0) return;
-  if (!(in >> vertices >> faces)) return;  // let assimp report it
+  std::string v, f;
+  if (!off_token(in, v) || !off_token(in, f)) return;  // let assimp report it
+  try {
+    vertices = std::stod(v);
+    faces = std::stod(f);
+  } catch (const std::exception&) {
+    fail(file, "bad OFF counts '" + v + " " + f + "'");
+  }
   std::error_code ec;
   const double size = static_cast<double>(fs::file_size(file, ec));
-  if (!ec && 6.0 * vertices + 8.0 * faces > size) {
-    fail(file, "header declares " + std::to_string(static_cast<long long>(vertices)) +
-                   " vertices and " + std::to_string(static_cast<long long>(faces)) +
-                   " faces, more than the file can hold");
+  if (!(vertices >= 0 && faces >= 0) || (!ec && 6.0 * vertices + 8.0 * faces > size)) {
+    fail(file,
+         "header declares " + v + " vertices and " + f + " faces, more than the file can hold");
+  }
+  in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');  // the edge count, if any
+  std::string line;
+  for (double i = 0; i < vertices;) {
+    if (!std::getline(in, line)) fail(file, "file ends inside the vertices");
+    std::istringstream row(line);
+    if (off_token(row, token)) ++i;  // blank and comment lines hold no vertex
+  }
+  for (double i = 0; i < faces;) {
+    if (!std::getline(in, line)) fail(file, "file ends inside the faces");
+    std::istringstream row(line);
+    long long n = 0, index = 0;
+    if (!off_token(row, token)) continue;
+    n = std::atoll(token.c_str());
+    for (long long k = 0; k < n; ++k) {
+      if (!(row >> index) || index < 0 || static_cast<double>(index) >= vertices) {
+        fail(file, "face " + std::to_string(static_cast<long long>(i)) +
+                       ": vertex index out of range or missing (" + v + " vertices)");
+      }
+    }
+    ++i;
   }
 }
 
 }  // namespace
 
 Model import_assimp(const fs::path& file, std::vector<std::string>* warnings) {
-  if (lower(file.extension().string()) == ".off") check_off_counts(file);
+  if (lower(file.extension().string()) == ".off") check_off(file);
   Assimp::Importer importer;
   // Points and lines have no surface to see; let SortByPType drop them.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

@@ -57,6 +57,9 @@ inline Rgb8 linear_rgb8(const Eigen::Vector3d& c) {
 /// handed to import_assimp.
 Model import_gltf(const std::filesystem::path& file, std::vector<std::string>* warnings);
 
+/// PLY (ASCII and binary) by kinsim's own bounded reader.
+Model import_ply(const std::filesystem::path& file, std::vector<std::string>* warnings);
+
 /// Every format assimp reads, hierarchy flattened into the parts.
 Model import_assimp(const std::filesystem::path& file, std::vector<std::string>* warnings);
 

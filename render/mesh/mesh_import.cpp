@@ -52,6 +52,8 @@ void check_readable(const fs::path& file) {
   std::error_code ec;
   if (!fs::exists(file, ec)) fail(file, "file not found");
   if (fs::is_directory(file, ec)) fail(file, "is a directory, not a mesh file");
+  // FIFOs and devices would block or never end.
+  if (!fs::is_regular_file(file, ec)) fail(file, "not a regular file");
   std::ifstream in(file, std::ios::binary);
   if (!in) fail(file, "cannot be opened for reading");
   if (in.peek() == std::char_traits<char>::eof()) fail(file, "file is empty");
@@ -77,8 +79,13 @@ Model import_model(const fs::path& file, std::vector<std::string>* warnings) {
   const std::string ext = lower(file.extension().string());
   Model model;
   try {
-    model = (ext == ".gltf" || ext == ".glb") ? import_gltf(file, warnings)
-                                              : import_assimp(file, warnings);
+    if (ext == ".gltf" || ext == ".glb") {
+      model = import_gltf(file, warnings);
+    } else if (ext == ".ply") {
+      model = import_ply(file, warnings);
+    } else {
+      model = import_assimp(file, warnings);
+    }
   } catch (const MeshError&) {
     throw;
   } catch (const std::exception& e) {
