@@ -1,8 +1,11 @@
 #include "core/io/pcd_cloud.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -81,14 +84,32 @@ struct PcdHeader {
   Layout at;
 };
 
-/// The lines up to DATA; throws for a header without one or with mismatched field lists.
+/// A header count or size, strictly: "abc", "-1" or "1e9" in a count is a corrupt file.
+long long header_integer(const std::string& path, const std::string& key, const std::string& v,
+                         long long max) {
+  long long out = 0;
+  const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+  if (ec != std::errc() || ptr != v.data() + v.size() || out < 0 || out > max) {
+    fail(path, key + " '" + v.substr(0, 32) + "' is not a count in 0.." + std::to_string(max));
+  }
+  return out;
+}
+
+/// The lines up to DATA, within the first 64 KiB; throws for a header without one, with
+/// mismatched field lists or with counts no file could hold.
 PcdHeader parse_header(const std::string& path, const std::string& bytes) {
+  constexpr std::size_t kMaxHeaderBytes = 1 << 16;
+  constexpr long long kMaxSide = 1 << 20;
   PcdHeader h;
   std::vector<Field>& fields = h.fields;
   std::size_t pos = 0;
   while (h.data.empty()) {
     const std::size_t eol = bytes.find('\n', pos);
-    if (eol == std::string::npos) fail(path, "header has no DATA line");
+    if (eol == std::string::npos || eol > kMaxHeaderBytes) {
+      fail(path, eol == std::string::npos && bytes.size() <= kMaxHeaderBytes
+                     ? "header has no DATA line"
+                     : "no DATA line within the first 64 KiB (not a PCD file?)");
+    }
     std::istringstream line(bytes.substr(pos, eol - pos));
     pos = eol + 1;
     std::string key;
@@ -96,23 +117,25 @@ PcdHeader parse_header(const std::string& path, const std::string& bytes) {
     std::vector<std::string> values;
     for (std::string v; line >> v;) values.push_back(v);
     if (key == "FIELDS") {
+      if (values.size() > 1024) fail(path, "more than 1024 FIELDS");
       fields.resize(values.size());
       for (std::size_t i = 0; i < values.size(); ++i) fields[i].name = values[i];
     } else if (key == "SIZE" || key == "TYPE" || key == "COUNT") {
       if (values.size() != fields.size()) fail(path, key + " does not match FIELDS");
       for (std::size_t i = 0; i < values.size(); ++i) {
-        if (key == "SIZE") fields[i].size = std::atoi(values[i].c_str());
+        if (key == "SIZE") fields[i].size = int(header_integer(path, key, values[i], 8));
         if (key == "TYPE") fields[i].type = values[i][0];
-        if (key == "COUNT") fields[i].count = std::atoi(values[i].c_str());
+        if (key == "COUNT") fields[i].count = int(header_integer(path, key, values[i], 1 << 16));
       }
     } else if (key == "WIDTH" && !values.empty()) {
-      h.width = std::atoi(values[0].c_str());
+      h.width = int(header_integer(path, key, values[0], kMaxSide));
     } else if (key == "HEIGHT" && !values.empty()) {
-      h.height = std::atoi(values[0].c_str());
+      h.height = int(header_integer(path, key, values[0], kMaxSide));
     } else if (key == "POINTS" && !values.empty()) {
-      h.points = std::atoll(values[0].c_str());
+      h.points = header_integer(path, key, values[0], kMaxSide * kMaxSide);
     } else if (key == "VIEWPOINT" && values.size() >= 3) {
       for (int k = 0; k < 3; ++k) h.viewpoint[k] = std::strtof(values[k].c_str(), nullptr);
+      if (!h.viewpoint.allFinite()) fail(path, "VIEWPOINT is not finite");
     } else if (key == "DATA") {
       h.data = values.empty() ? std::string("?") : values[0];
     }
@@ -168,37 +191,53 @@ void fill(PcdCloud& cloud, const Layout& at, std::size_t n, Value&& value, Bits&
   }
 }
 
+/// ASCII records: whitespace-separated tokens, parsed strictly ("abc" is an error naming its
+/// line) and as strtod would round them.
 void decode_ascii(const std::string& path, const std::string& bytes, const PcdHeader& h,
                   std::size_t n, PcdCloud& cloud) {
   const std::vector<Field>& fields = h.fields;
-  std::vector<std::string> token(n * h.tokens);
-  std::istringstream body(bytes.substr(h.body));
-  for (auto& t : token)
-    if (!(body >> t)) fail(path, "ascii data ends before POINTS points");
-  auto text = [&](std::size_t i, int f) -> const std::string& {
-    return token[i * h.tokens + fields[f].column];
-  };
-  fill(
-      cloud, h.at, n,
-      [&](std::size_t i, int f) { return std::strtod(text(i, f).c_str(), nullptr); },
-      [&](std::size_t i, int f) {
-        /// PCL writes rgb as the float with the packed bits, rgba as an unsigned integer.
-        const std::string& t = text(i, f);
-        if (fields[f].type == 'F') {
-          const float v = std::strtof(t.c_str(), nullptr);
-          std::uint32_t b;
-          std::memcpy(&b, &v, 4);
-          return b;
-        }
-        return std::uint32_t(std::strtoull(t.c_str(), nullptr, 10));
-      });
+  // Each token takes a character and a separator: check before allocating n * tokens values.
+  if (double(n) * double(h.tokens) * 2.0 > double(bytes.size() - h.body) + 1.0) {
+    fail(path, "ascii data ends before POINTS points");
+  }
+  std::vector<double> value(n * h.tokens);
+  const char* p = bytes.data() + h.body;
+  const char* const end = bytes.data() + bytes.size();
+  std::size_t line = 1 + std::size_t(std::count(bytes.data(), p, '\n'));
+  for (std::size_t k = 0; k < value.size(); ++k) {
+    while (p < end && std::isspace(static_cast<unsigned char>(*p))) line += *p++ == '\n';
+    if (p == end) fail(path, "ascii data ends before POINTS points");
+    const char* stop = p;
+    while (stop < end && !std::isspace(static_cast<unsigned char>(*stop))) ++stop;
+    const char* first = *p == '+' ? p + 1 : p;
+    const auto [ptr, ec] = std::from_chars(first, stop, value[k]);
+    if (ptr != stop || ec != std::errc()) {
+      fail(path, "line " + std::to_string(line) + ": bad value '" +
+                     std::string(p, std::size_t(std::min<std::ptrdiff_t>(stop - p, 32))) + "'");
+    }
+    p = stop;
+  }
+  auto number = [&](std::size_t i, int f) { return value[i * h.tokens + fields[f].column]; };
+  fill(cloud, h.at, n, number, [&](std::size_t i, int f) {
+    // PCL writes rgb as the float with the packed bits, rgba as an unsigned integer.
+    const double v = number(i, f);
+    if (fields[f].type == 'F') {
+      const float packed = float(v);
+      std::uint32_t b;
+      std::memcpy(&b, &packed, 4);
+      return b;
+    }
+    return v >= 0.0 && v <= 4294967295.0 ? std::uint32_t(v) : 0u;
+  });
 }
 
 void decode_binary(const std::string& path, const std::string& bytes, const PcdHeader& h,
                    std::size_t n, PcdCloud& cloud) {
   const std::vector<Field>& fields = h.fields;
   const std::size_t record = h.record;
-  if (bytes.size() - h.body < n * record) fail(path, "binary data ends before POINTS points");
+  if (double(bytes.size() - h.body) < double(n) * double(record)) {
+    fail(path, "binary data ends before POINTS points");
+  }
   const char* base = bytes.data() + h.body;
   fill(
       cloud, h.at, n,
@@ -214,7 +253,9 @@ void decode_binary_compressed(const std::string& path, const std::string& bytes,
   const std::uint32_t packed = decode_bits(bytes.data() + pos);
   const std::uint32_t unpacked = decode_bits(bytes.data() + pos + 4);
   if (bytes.size() - pos - 8 < packed) fail(path, "binary_compressed data is truncated");
-  if (unpacked != n * h.record) fail(path, "binary_compressed size does not match the fields");
+  if (double(unpacked) != double(n) * double(h.record)) {
+    fail(path, "binary_compressed size does not match the fields");
+  }
   std::vector<char> plain;
   try {
     plain = lzf_decompress(bytes.data() + pos + 8, packed, unpacked);
@@ -230,15 +271,43 @@ void decode_binary_compressed(const std::string& path, const std::string& bytes,
       [&](std::size_t i, int f) { return decode_bits(at_byte(i, f)); });
 }
 
+/// The fewest bytes POINTS records can take in each encoding; checked before anything is
+/// allocated. LZF expands at most about 88 times (a 3-byte reference copies 264 bytes).
+void check_body_size(const std::string& path, const std::string& bytes, const PcdHeader& h) {
+  const double n = double(h.points), body = double(bytes.size() - h.body);
+  const double least = h.data == "ascii"               ? n * double(h.tokens) * 2.0 - 1.0
+                       : h.data == "binary_compressed" ? n * double(h.record) / 88.0
+                                                       : n * double(h.record);
+  if (least > body) {
+    fail(path, "header declares " + std::to_string(h.points) + " points, more than the file's " +
+                   std::to_string(bytes.size()) + " bytes can hold");
+  }
+}
+
+/// The whole file, refusing what is not a regular file (a FIFO or device would never end).
+std::string read_bytes(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) fail(path, "file not found");
+  if (fs::is_directory(st)) fail(path, "is a directory, not a PCD file");
+  if (!fs::is_regular_file(st)) fail(path, "not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!in || ec) fail(path, "cannot open file");
+  std::string bytes(std::size_t(size), '\0');
+  in.read(bytes.data(), std::streamsize(size));
+  if (std::uintmax_t(in.gcount()) != size) fail(path, "read error");
+  return bytes;
+}
+
 }  // namespace
 
 PcdCloud read_pcd(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-
+  const std::string bytes = read_bytes(path);
   PcdHeader h = parse_header(path, bytes);
   lay_out(path, h);
+  check_body_size(path, bytes, h);
   PcdCloud cloud;
   cloud.width = h.width;
   cloud.height = h.height;

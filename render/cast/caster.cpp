@@ -46,7 +46,17 @@ struct Surface {
   std::shared_ptr<const std::vector<Eigen::Vector3f>> face_normals;  ///< unit, mesh frame
   RTCGeometry geometry = nullptr;  // the instance (instanced) or the mesh (flattened)
   bool sphere = false;
+  bool enabled = true;
 };
+
+/// A part whose transform collapses it (glTF hides nodes with a zero scale) or is not finite has
+/// no surface to see; Embree must never get its inverse, which would make every ray invalid.
+bool visible_transform(const Eigen::Affine3d& a) {
+  if (!a.matrix().allFinite()) return false;
+  const double det = a.linear().determinant();
+  const double scale = a.linear().cwiseAbs().maxCoeff();
+  return std::isfinite(det) && std::abs(det) > 1e-18 * scale * scale * scale && scale > 1e-12;
+}
 
 struct Caster::Impl {
   const World& world;
@@ -192,6 +202,11 @@ struct Caster::Impl {
         if (!moves && !first) continue;
         Surface& s = surfaces[i];
         const Eigen::Affine3d& a = transforms[p];
+        if (visible_transform(a) != s.enabled) {
+          s.enabled = !s.enabled;
+          s.enabled ? rtcEnableGeometry(s.geometry) : rtcDisableGeometry(s.geometry);
+        }
+        if (!s.enabled) continue;
         const Eigen::Vector3d scale = a.linear().colwise().norm();
         s.similarity = scale.maxCoeff() - scale.minCoeff() < 1e-9 * scale.maxCoeff();
         s.normal_to_world = s.similarity

@@ -51,6 +51,9 @@ Eigen::Isometry3d look_at_pose(const Eigen::Vector3d& position, const Eigen::Vec
 
 namespace {
 
+/// The largest coordinate a scene may place anything at, metres.
+constexpr double kMaxCoordinate = 1e4;
+
 Eigen::Quaterniond rpy_deg(const Eigen::Vector3d& rpy) {
   constexpr double kDeg = M_PI / 180.0;
   // R = Rz(yaw) * Ry(pitch) * Rx(roll): rotate about x, then y, then z (fixed axes).
@@ -154,6 +157,16 @@ class SceneParser {
     return s.str();
   }
 
+  /// A point of the world: beyond 10 km a float keeps no millimetres, and Embree takes no ray
+  /// from beyond about 1e18 m.
+  Eigen::Vector3d coordinates(const YAML::Node& node, const std::string& what) const {
+    const Eigen::Vector3d p = in_.vec3(node, what);
+    if (!(p.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+      in_.fail(node, what + " must lie within 10000 m of the origin");
+    }
+    return p;
+  }
+
   /// {position, rotation_deg} for objects; cameras may also use look_at and up.
   Keyframe pose(const YAML::Node& node, const std::string& what, bool camera, bool keyed,
                 const Keyframe& base) {
@@ -172,7 +185,7 @@ class SceneParser {
       if (!node["t"]) in_.fail(node, what + " needs a time t");
       k.t = in_.number(node["t"], what + ".t");
     }
-    if (node["position"]) k.position = in_.vec3(node["position"], what + ".position");
+    if (node["position"]) k.position = coordinates(node["position"], what + ".position");
     if (node["look_at"] && node["rotation_deg"])
       in_.fail(node, what + ": give either look_at or rotation_deg, not both");
     if (node["up"] && !node["look_at"]) in_.fail(node["up"], what + ": up needs look_at");
@@ -182,7 +195,7 @@ class SceneParser {
       if (camera) q = q * Eigen::Quaterniond(body_from_optical());
       k.rotation = q;
     } else if (node["look_at"]) {
-      const Eigen::Vector3d target = in_.vec3(node["look_at"], what + ".look_at");
+      const Eigen::Vector3d target = coordinates(node["look_at"], what + ".look_at");
       const Eigen::Vector3d up =
           node["up"] ? in_.vec3(node["up"], what + ".up") : Eigen::Vector3d::UnitZ();
       try {
@@ -297,7 +310,9 @@ class SceneParser {
       const YAML::Node s = node["scale"];
       o.scale = s.IsSequence() ? in_.vec3(s, what + ".scale")
                                : Eigen::Vector3d::Constant(in_.number(s, what + ".scale"));
-      if (!(o.scale.minCoeff() > 0)) in_.fail(s, what + ".scale must be > 0");
+      if (!(o.scale.minCoeff() >= 1e-6 && o.scale.maxCoeff() <= 1e6)) {
+        in_.fail(s, what + ".scale must be in 1e-6..1e6");
+      }
     }
     if (node["color"]) {
       const Eigen::Vector3d c = in_.vec3(node["color"], what + ".color");

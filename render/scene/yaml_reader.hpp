@@ -2,12 +2,14 @@
 /// Typed values out of yaml-cpp nodes for every YAML file kinsim reads (scenes, dataset specs):
 /// each failure is a SceneError whose what() is one line, "<file>:<line>: <cause>".
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 #include <Eigen/Core>
@@ -94,31 +96,78 @@ class YamlReader {
   std::string file_;
 };
 
-/// Parses one YAML document with `parse(root)`; a malformed document or a yaml-cpp error
-/// during parsing becomes a SceneError "<display_name>:<line>: <cause>".
+namespace yaml_detail {
+
+[[noreturn]] inline void fail_at(const std::string& file, const YAML::Mark& mark,
+                                 const std::string& cause) {
+  std::ostringstream msg;
+  msg << file;
+  if (mark.line >= 0) msg << ":" << mark.line + 1;
+  msg << ": " << cause;
+  throw SceneError(msg.str());
+}
+
+/// What yaml-cpp accepts but a kinsim file must not hold: keys that are not plain scalars (a
+/// typo's "? [a, b]") and a key given twice, whose second value yaml-cpp would silently drop.
+inline void check_tree(const YAML::Node& node, const std::string& file, int depth = 0) {
+  if (depth > 64) fail_at(file, node.Mark(), "nested deeper than 64 levels");
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) check_tree(item, file, depth + 1);
+  } else if (node.IsMap()) {
+    std::vector<std::string> keys;
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) fail_at(file, kv.first.Mark(), "a key must be a plain name");
+      const std::string& key = kv.first.Scalar();
+      if (std::find(keys.begin(), keys.end(), key) != keys.end()) {
+        fail_at(file, kv.first.Mark(), "key '" + key + "' given twice");
+      }
+      keys.push_back(key);
+      check_tree(kv.second, file, depth + 1);
+    }
+  }
+}
+
+}  // namespace yaml_detail
+
+/// Parses one YAML document with `parse(root)`; a malformed document, a second document, a
+/// duplicate key or a yaml-cpp error during parsing becomes a SceneError
+/// "<display_name>:<line>: <cause>".
 template <typename Parse>
 auto parse_yaml_document(const std::string& yaml, const std::string& display_name, Parse&& parse) {
   YAML::Node root;
   try {
-    root = YAML::Load(yaml);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml);
+    if (documents.size() > 1) {
+      yaml_detail::fail_at(display_name, documents[1].Mark(),
+                           "a second YAML document ('---'); a file holds one");
+    }
+    if (!documents.empty()) root = documents[0];
   } catch (const YAML::Exception& e) {
-    std::ostringstream msg;
-    msg << display_name << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
-    throw SceneError(msg.str());
+    yaml_detail::fail_at(display_name, e.mark, "malformed YAML: " + e.msg);
   }
+  yaml_detail::check_tree(root, display_name);
   try {
     return parse(root);
   } catch (const YAML::Exception& e) {
-    std::ostringstream msg;
-    msg << display_name << ":" << e.mark.line + 1 << ": " << e.msg;
-    throw SceneError(msg.str());
+    yaml_detail::fail_at(display_name, e.mark, e.msg);
   }
 }
 
 /// The whole text of a YAML file; `kind` ("scene file", "dataset spec") names it in errors.
 inline std::string read_yaml_file(const std::filesystem::path& file, const std::string& kind) {
+  constexpr std::uintmax_t kMaxBytes = 16u << 20;
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw SceneError(file.string() + ": is a directory, not a " + kind);
+  }
+  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec)) {
+    throw SceneError(file.string() + ": not a regular file");  // a FIFO or device never ends
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SceneError(file.string() + ": cannot open " + kind + " (missing or unreadable)");
+  if (std::filesystem::file_size(file, ec) > kMaxBytes) {
+    throw SceneError(file.string() + ": " + kind + " larger than 16 MiB");
+  }
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw SceneError(file.string() + ": cannot read " + kind);

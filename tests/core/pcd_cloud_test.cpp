@@ -208,4 +208,45 @@ TEST_F(PcdCloudTest, ErrorsNameTheFile) {
   EXPECT_THROW(read_pcd((dir_ / "missing.pcd").string()), std::runtime_error);
 }
 
+/// The message read_pcd throws for `path`, or "" when it reads.
+std::string read_error(const std::string& path) {
+  try {
+    read_pcd(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(PcdCloudTest, CorruptHeadersAndBodiesAreRefusedBeforeAllocating) {
+  const std::string xyz = "x y z", sizes = "4 4 4", types = "F F F";
+  const struct {
+    const char* name;
+    std::string bytes;
+    const char* cause;
+  } cases[] = {
+      {"abc.pcd", header(xyz, sizes, types, 2, 1, "ascii") + "1 2 3\nabc 2 3\n",
+       "line 13: bad value 'abc'"},
+      {"short.pcd", header(xyz, sizes, types, 2, 1, "ascii") + "1 2 3\n4 5        \n",
+       "ascii data ends before POINTS points"},
+      {"tiny.pcd", header(xyz, sizes, types, 2, 1, "ascii") + "1 2 3\n",
+       "header declares 2 points, more than the file's 140 bytes can hold"},
+      {"huge.pcd", header(xyz, sizes, types, 1 << 20, 1 << 10, "binary") + "1234",
+       "header declares 1073741824 points, more than the file's 157 bytes can hold"},
+      {"width.pcd", "FIELDS x y z\nWIDTH -3\nDATA ascii\n",
+       "WIDTH '-3' is not a count in 0..1048576"},
+      {"size.pcd", "FIELDS x y z\nSIZE 4 4 abc\nDATA ascii\n", "SIZE 'abc' is not a count in 0..8"},
+      {"nodata.pcd", "FIELDS x y z\nWIDTH 1\n", "header has no DATA line"},
+      {"garbage.pcd", std::string(100000, 'x'),
+       "no DATA line within the first 64 KiB (not a PCD file?)"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string p = write(c.name, c.bytes);
+    EXPECT_EQ(read_error(p), p + ": " + c.cause);
+  }
+  EXPECT_EQ(read_error("/dev/zero"), "/dev/zero: not a regular file");
+  EXPECT_EQ(read_error(dir_.string()), dir_.string() + ": is a directory, not a PCD file");
+}
+
 }  // namespace
