@@ -118,7 +118,9 @@ VfhRecognizer VfhRecognizer::deserialize(const std::string& bytes) {
     throw std::runtime_error(std::string("model header: ") + e.what());
   }
   const std::string payload = bytes.substr(header_end + 1);
-  if (payload.size() != svm_size + views_size + features_size)
+  // Compared one by one: sizes read from a file may add up past 2^64 and wrap.
+  if (svm_size > payload.size() || views_size > payload.size() - svm_size ||
+      payload.size() - svm_size - views_size != features_size)
     throw std::runtime_error("model truncated or padded: " + std::to_string(payload.size()) +
                              " bytes after the header, the sections add up to " +
                              std::to_string(svm_size + views_size + features_size));
@@ -127,6 +129,13 @@ VfhRecognizer VfhRecognizer::deserialize(const std::string& bytes) {
   SvmClassifier svm = SvmClassifier::deserialize(payload.substr(0, svm_size));
   VfhViewDatabase db = VfhViewDatabase::from_parts(payload.substr(svm_size, views_size),
                                                    payload.substr(svm_size + views_size));
+  if (svm.dims() != core::VfhSignature().size())
+    throw std::runtime_error("model: the SVM takes " + std::to_string(svm.dims()) +
+                             " features, a VFH has " + std::to_string(core::VfhSignature().size()));
+  for (int label : svm.labels()) {
+    if (label < 0 || static_cast<std::size_t>(label) >= db.classes().size())
+      throw std::runtime_error("model: SVM label " + std::to_string(label) + " names no class");
+  }
   if (svm.labels().size() != db.classes().size())
     throw std::runtime_error("model: the SVM knows " + std::to_string(svm.labels().size()) +
                              " classes, the views " + std::to_string(db.classes().size()));

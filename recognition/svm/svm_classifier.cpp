@@ -1,6 +1,7 @@
 #include "recognition/svm/svm_classifier.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +20,7 @@
 
 #include "common/parallel.hpp"
 #include "recognition/svm/dense_rbf_machines.hpp"
+#include "recognition/svm/libsvm_text_check.hpp"
 
 namespace kinsim::recognition {
 
@@ -366,6 +368,7 @@ SvmClassifier SvmClassifier::deserialize(const std::string& text) {
   if (!std::getline(in, line) || line != kMagic) fail("not a kinsim SVM model (first line)");
   auto model = std::make_unique<Model>();
   if (!(in >> word >> model->dims) || word != "dims") fail("expected 'dims N'");
+  if (model->dims < 1 || model->dims > 65536) fail("dims must be in 1..65536");
   for (const char* key : {"offset", "scale"}) {
     if (!(in >> word) || word != key) fail(std::string("expected '") + key + "'");
     auto& v = word == "offset" ? model->scaling.offset : model->scaling.scale;
@@ -378,12 +381,17 @@ SvmClassifier SvmClassifier::deserialize(const std::string& text) {
   if (!(in >> word >> model->parameters.gamma) || word != "gamma") fail("expected 'gamma'");
   if (!(in >> word) || word != "cv_accuracy") fail("expected 'cv_accuracy'");
   if (!(in >> word)) fail("expected a cv_accuracy value");
-  cv_accuracy =
-      word == "nan" || word == "-nan" ? std::numeric_limits<double>::quiet_NaN() : std::stod(word);
+  const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), cv_accuracy);
+  if (ec != std::errc() || end != word.data() + word.size()) fail("bad cv_accuracy '" + word + "'");
   std::getline(in, line);
   if (!std::getline(in, line) || line != "libsvm") fail("expected the libsvm section");
   std::ostringstream rest;
   rest << in.rdbuf();
+  try {
+    check_libsvm_text(rest.str(), model->dims);
+  } catch (const std::runtime_error& e) {
+    fail(e.what());
+  }
   TemporaryFile file;
   {
     std::ofstream out(file.path(), std::ios::binary);

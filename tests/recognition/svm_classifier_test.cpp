@@ -185,5 +185,51 @@ TEST(SvmClassifier, RejectsBadTrainingSetsAndModels) {
   EXPECT_THROW(SvmClassifier::deserialize("kinsim-svm 1\ndims 2\noffset 0\n"), std::runtime_error);
 }
 
+/// The message deserialize throws, or "" when the text loads.
+std::string load_error(const std::string& text) {
+  try {
+    SvmClassifier::deserialize(text);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SvmClassifier, CorruptLibsvmSectionsNeverReachLibsvm) {
+  FeatureRows x;
+  std::vector<int> y;
+  rings(20, 4, x, y);
+  SvmTrainingOptions options;
+  options.log2_c = {3};
+  options.log2_gamma = {-1};
+  const std::string good = SvmClassifier::train(x, y, options).serialize();
+  ASSERT_EQ(load_error(good), "");
+  const std::size_t sv = good.find("\nSV\n") + 4;
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const std::size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  // Cut inside the support vectors: libsvm would read past its arrays.
+  EXPECT_NE(load_error(good.substr(0, sv + 40)).find("support vectors end before total_sv"),
+            std::string::npos);
+  EXPECT_NE(load_error(replaced("total_sv ", "total_sv 1")).find("nr_sv does not add up"),
+            std::string::npos);
+  EXPECT_NE(load_error(replaced("nr_class 3", "nr_class 4")).find("'rho' needs 6 values"),
+            std::string::npos);
+  EXPECT_NE(load_error(replaced(" 4:", " 9:")).find("past 4"), std::string::npos);
+  EXPECT_NE(load_error(replaced("kernel_type rbf", "kernel_type poly")).find("RBF c_svc"),
+            std::string::npos);
+  EXPECT_EQ(load_error(replaced("dims 4", "dims 1000000000")),
+            "SVM model: dims must be in 1..65536");
+  // Every single-byte change ends in a model or one error, never a crash.
+  for (std::size_t i = 0; i < good.size(); i += 7) {
+    std::string t = good;
+    t[i] = static_cast<char>(t[i] ^ 0x11);
+    load_error(t);
+  }
+}
+
 }  // namespace
 }  // namespace kinsim::recognition
