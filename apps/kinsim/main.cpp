@@ -2,8 +2,10 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "apps/kinsim/commands.hpp"
+#include "apps/kinsim/value_ranges.hpp"
 
 #ifndef KINSIM_VERSION
 #define KINSIM_VERSION "0.0.0"
@@ -19,10 +21,21 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("Run 'kinsim SUBCOMMAND --help' for a subcommand's options.");
   for (auto add : kCommands) add(app);
+  add_value_ranges(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Bad usage: one line and exit 2, like other Unix tools.
+    std::string what = e.what();
+    for (char& c : what) c = c == '\n' ? ' ' : c;
+    std::fprintf(stderr, "kinsim: %s (see --help)\n", what.c_str());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "kinsim: %s\n", e.what());
     return 1;

@@ -152,9 +152,9 @@ TEST_F(RecognitionCli, TrainClassifyRecognize) {
                           "needs --camera-pose");
   expect_one_line_failure(kinsim("recognize " + model.string() + " " + cloud.string() +
                                  " --profile-width-weight -1"),
-                          "--profile-width-weight must be >= 0");
+                          "--profile-width-weight: -1 is outside 0..1000000");
   expect_one_line_failure(kinsim("recognize " + model.string() + " " + cloud.string() + " --k 0"),
-                          "--k must be >= 1");
+                          "--k: 0 is outside 1..100000");
   expect_one_line_failure(kinsim("recognize " + model.string() + " " + cloud.string() +
                                  " --rerank 8 --extent-weight 100"),
                           "needs --camera-pose");
