@@ -235,6 +235,12 @@ void prepare_folder(const fs::path& dir, const std::string& description) {
   write_file_atomic(file, description);
 }
 
+/// True when some sample file of this dataset is in place under samples/.
+bool any_sample_written(const fs::path& dir) {
+  std::error_code ec;
+  return fs::exists(dir / "samples", ec) && !fs::is_empty(dir / "samples", ec);
+}
+
 }  // namespace
 
 std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan) {
@@ -298,11 +304,12 @@ std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan
   return d.dump(1) + "\n";
 }
 
-DatasetRunResult generate_dataset(const DatasetSpec& spec, const DatasetPlan& plan,
-                                  const DatasetRunOptions& o,
-                                  const std::function<void(std::size_t, std::size_t)>& progress) {
+namespace {
+
+DatasetRunResult render_samples(const DatasetSpec& spec, const DatasetPlan& plan,
+                                const DatasetRunOptions& o,
+                                const std::function<void(std::size_t, std::size_t)>& progress) {
   const fs::path& dir = o.out;
-  prepare_folder(dir, dataset_description(spec, plan));
   const std::map<std::string, ManifestRecord> previous = previous_records(dir);
 
   const SampleRange range = shard_range(plan.samples.size(), o.shard, o.num_shards);
@@ -370,6 +377,25 @@ DatasetRunResult generate_dataset(const DatasetSpec& spec, const DatasetPlan& pl
   result.kept = kept;
   result.rendered = n - result.kept;
   return result;
+}
+
+}  // namespace
+
+DatasetRunResult generate_dataset(const DatasetSpec& spec, const DatasetPlan& plan,
+                                  const DatasetRunOptions& o,
+                                  const std::function<void(std::size_t, std::size_t)>& progress) {
+  const fs::path& dir = o.out;
+  std::error_code ec;
+  const bool fresh = !fs::exists(dir, ec) || fs::is_empty(dir, ec);
+  prepare_folder(dir, dataset_description(spec, plan));
+  remove_stale_temporaries(dir);  // a killed run's; a resumed folder must equal a fresh one
+  try {
+    return render_samples(spec, plan, o, progress);
+  } catch (...) {
+    // A run that fails before finishing its first sample leaves nothing behind.
+    if (fresh && !any_sample_written(dir)) fs::remove_all(dir, ec);
+    throw;
+  }
 }
 
 }  // namespace kinsim

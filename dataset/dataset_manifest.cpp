@@ -9,8 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/parallel.hpp"
+#include "dataset/folder_paths.hpp"
+
 #include "common/atomic_file.hpp"
+#include "common/parallel.hpp"
 #include "render/io/sha256.hpp"
 
 namespace kinsim {
@@ -28,9 +30,12 @@ ManifestRecord parse_manifest_line(const std::string& line) {
   ManifestRecord r;
   r.index = j.at("index").get<std::size_t>();
   r.key = j.at("key").get<std::string>();
-  for (const auto& f : j.at("files"))
-    r.files.push_back({f.at("path").get<std::string>(), f.at("sha256").get<std::string>(),
-                       f.at("bytes").get<std::uintmax_t>()});
+  for (const auto& f : j.at("files")) {
+    const std::string path = f.at("path").get<std::string>();
+    if (!path_inside_folder(path)) throw std::runtime_error("a path outside the dataset folder");
+    r.files.push_back(
+        {path, f.at("sha256").get<std::string>(), f.at("bytes").get<std::uintmax_t>()});
+  }
   r.line = line;
   return r;
 }
@@ -47,9 +52,11 @@ std::vector<ManifestRecord> read_manifest(const fs::path& file,
     if (line.empty()) continue;
     try {
       out.push_back(parse_manifest_line(line));
-    } catch (const std::exception&) {
+    } catch (const std::exception& e) {
+      const std::string why = dynamic_cast<const nlohmann::json::exception*>(&e) ? "" : e.what();
       if (malformed)
-        malformed->push_back(file.string() + ":" + std::to_string(number) + ": malformed record");
+        malformed->push_back(file.string() + ":" + std::to_string(number) + ": malformed record" +
+                             (why.empty() ? "" : " (" + why + ")"));
     }
   }
   return out;

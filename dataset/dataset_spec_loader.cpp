@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "dataset/dataset_spec.hpp"
+#include "dataset/folder_paths.hpp"
 #include "procedural/procedural_model.hpp"
 #include "render/scene/yaml_reader.hpp"
 
@@ -74,7 +75,8 @@ class DatasetSpecParser {
   std::string noise_name(const YAML::Node& node, const std::string& what) {
     const std::string n = in_.string(node, what);
     if (!NoiseConfig::preset(n))
-      in_.fail(node, what + ": expected none, kinect, kinect-fast or kinect-white, got '" + n + "'");
+      in_.fail(node,
+               what + ": expected none, kinect, kinect-fast or kinect-white, got '" + n + "'");
     return n;
   }
 
@@ -151,7 +153,8 @@ class DatasetSpecParser {
       r.generators.clear();
       for (const auto& n : g) {
         const std::string name = in_.string(n, "room.generators");
-        if (!procedural::has_generator(name)) in_.fail(n, "room.generators: unknown class '" + name + "'");
+        if (!procedural::has_generator(name))
+          in_.fail(n, "room.generators: unknown class '" + name + "'");
         r.generators.push_back(name);
       }
     }
@@ -166,10 +169,9 @@ class DatasetSpecParser {
   ModelEntry model(const YAML::Node& node, std::size_t index, const std::string& noise,
                    std::set<std::string>& names) {
     const std::string what = "models[" + std::to_string(index) + "]";
-    in_.check_keys(
-        node, what,
-        {"generator", "count", "first_seed", "mesh", "name", "class", "scale", "split", "noise",
-         "room"});
+    in_.check_keys(node, what,
+                   {"generator", "count", "first_seed", "mesh", "name", "class", "scale", "split",
+                    "noise", "room"});
     ModelEntry m;
     m.line = node.Mark().line + 1;
     m.noise = node["noise"] ? noise_name(node["noise"], what + ".noise") : noise;
@@ -209,8 +211,10 @@ class DatasetSpecParser {
         in_.fail(node, what + ": count and first_seed are for generators only");
       if (!node["class"]) in_.fail(node, what + ": a mesh needs its class");
       m.name = node["name"] ? in_.string(node["name"], what + ".name") : p.stem().string();
-      if (m.name.empty() || m.name.find('/') != std::string::npos)
-        in_.fail(node["name"] ? node["name"] : node, what + ": name must be a plain file name");
+      if (!plain_file_name(m.name))
+        in_.fail(node["name"] ? node["name"] : node,
+                 what + ": name must be a plain file name of at most " +
+                     std::to_string(kMaxInstanceName) + " characters, not '.' or '..'");
       if (!names.insert(m.name).second)
         in_.fail(node, what + ": instance " + m.name + " is already in the dataset");
     } else {
@@ -222,7 +226,9 @@ class DatasetSpecParser {
       const YAML::Node s = node["scale"];
       m.scale = s.IsSequence() ? in_.vec3(s, what + ".scale")
                                : Eigen::Vector3d::Constant(in_.number(s, what + ".scale"));
-      if (!(m.scale.minCoeff() > 0)) in_.fail(s, what + ".scale must be > 0");
+      if (!(m.scale.minCoeff() >= 1e-6 && m.scale.maxCoeff() <= 1e6)) {
+        in_.fail(s, what + ".scale must be in 1e-6..1e6");
+      }
     }
     return m;
   }

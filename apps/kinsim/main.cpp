@@ -6,6 +6,7 @@
 
 #include "apps/kinsim/commands.hpp"
 #include "apps/kinsim/value_ranges.hpp"
+#include "common/atomic_file.hpp"
 
 #ifndef KINSIM_VERSION
 #define KINSIM_VERSION "0.0.0"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   app.footer("Run 'kinsim SUBCOMMAND --help' for a subcommand's options.");
   for (auto add : kCommands) add(app);
   add_value_ranges(app);
+  kinsim::remove_temporaries_on_interrupt();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "common/atomic_file.hpp"
 #include "harness/progress.hpp"
 #include "harness/scene_overrides.hpp"
 #include "harness/tools/scene_tools.hpp"
@@ -42,6 +43,7 @@ void run_render(const RenderCommandOptions& a) {
     std::fprintf(stderr, "kinsim: warning: %s\n", w.c_str());
 
   SequenceWriter writer(a.out, renderer.spec(), renderer.world(), out, command_line());
+  remove_stale_temporaries(a.out);  // what a killed earlier render into this folder left
   Progress progress("render", spec.frames, "frames");
   for (int i = 0; i < spec.frames; ++i) {
     writer.write(renderer.render(i));

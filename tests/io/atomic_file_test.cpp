@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <sys/wait.h>
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -71,9 +73,45 @@ TEST_F(AtomicFileTest, TemporaryNamesAreDistinctAndBesideTheTarget) {
   AtomicWrite a(target), b(target);
   EXPECT_NE(a.temp_path(), b.temp_path());
   EXPECT_EQ(a.temp_path().parent_path(), target.parent_path());
-  const std::string prefix = "x.pcd.tmp-" + std::to_string(::getpid()) + "-";
+  const std::string prefix =
+      "x.pcd.tmp-" + atomic_file_detail::host_name() + "-" + std::to_string(::getpid()) + "-";
   EXPECT_EQ(a.temp_path().filename().string().rfind(prefix, 0), 0u) << a.temp_path();
   EXPECT_EQ(a.target(), target);
+}
+
+TEST_F(AtomicFileTest, StaleTemporariesOfDeadProcessesAreRemoved) {
+  // A child that exits at once: its pid is then free, as a SIGKILLed writer's would be.
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);
+  const std::string host = atomic_file_detail::host_name();
+  const fs::path sub = dir_ / "samples";
+  fs::create_directories(sub);
+  const fs::path dead = sub / ("a.pcd.tmp-" + host + "-" + std::to_string(child) + "-3");
+  const fs::path live = dir_ / ("b.pcd.tmp-" + host + "-" + std::to_string(::getpid()) + "-0");
+  const fs::path other = dir_ / ("c.pcd.tmp-elsewhere-" + std::to_string(child) + "-1");
+  const fs::path user = dir_ / "notes.tmp-keep";
+  for (const fs::path& p : {dead, live, other, user}) std::ofstream(p) << "x";
+  EXPECT_EQ(remove_stale_temporaries(dir_), 1u);
+  EXPECT_FALSE(fs::exists(dead));
+  for (const fs::path& p : {live, other, user}) EXPECT_TRUE(fs::exists(p)) << p;
+}
+
+TEST_F(AtomicFileTest, InterruptRemovesTheTemporaryInFlight) {
+  const fs::path target = dir_ / "big.pcd";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    remove_temporaries_on_interrupt();
+    AtomicWrite w(target);
+    std::ofstream(w.temp_path()) << "half";
+    ::raise(SIGTERM);
+    ::_exit(3);  // not reached
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+  EXPECT_TRUE(fs::is_empty(dir_));
 }
 
 // Renaming a file over an existing folder fails (even for root), the same failure a full or
