@@ -119,7 +119,7 @@ CvfhResult compute_cvfh(const std::vector<Eigen::Vector3f>& points,
   /// and follows every link.
   CvfhResult result;
   std::vector<std::vector<int>> regions;
-  if (kept.size() >= options.min_points) {
+  if (!kept.empty() && kept.size() >= options.min_points) {  // no search over no points
     std::unique_ptr<RadiusSearch> search;
     if (corrected)
       search = std::make_unique<BruteForceSearch>(kept_points);

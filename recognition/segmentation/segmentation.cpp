@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <pcl/ModelCoefficients.h>
+#include <pcl/console/print.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
@@ -204,10 +205,26 @@ ObjectCluster make_cluster(const core::OrganizedCloud& frame, std::vector<std::u
   return c;
 }
 
+/// PCL prints a warning per degenerate RANSAC attempt on stderr (thousands on an empty or
+/// planeless frame); the result already says what was found, so its console is quiet meanwhile.
+class QuietPcl {
+ public:
+  QuietPcl() : level_(pcl::console::getVerbosityLevel()) {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  }
+  ~QuietPcl() { pcl::console::setVerbosityLevel(level_); }
+  QuietPcl(const QuietPcl&) = delete;
+  QuietPcl& operator=(const QuietPcl&) = delete;
+
+ private:
+  pcl::console::VERBOSITY_LEVEL level_;
+};
+
 }  // namespace
 
 Segmentation segment_objects(const core::OrganizedCloud& frame, const SegmentationOptions& o) {
   check(o);
+  const QuietPcl quiet;
   std::vector<std::uint32_t> pixels;
   pixels.reserve(frame.size());
   for (std::size_t i = 0; i < frame.size(); ++i)

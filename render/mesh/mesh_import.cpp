@@ -22,6 +22,9 @@ std::string one_line(const std::string& text) {
     }
   }
   while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
+  // Importers quote what they could not read, a whole base64 data URI included.
+  constexpr std::size_t kMaxCause = 300;
+  if (out.size() > kMaxCause) out = out.substr(0, kMaxCause) + " ...";
   return out;
 }
 
