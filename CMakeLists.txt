@@ -11,6 +11,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(KINSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+# ASan + UBSan over everything (./build.sh sanitize); with clang also the libFuzzer targets of
+# tests/fuzz (./build.sh fuzz). Both share one build folder.
+option(KINSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(KINSIM_SANITIZE)
+  set(KINSIM_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+      -fno-omit-frame-pointer)
+  add_compile_options(${KINSIM_SANITIZERS})
+  add_link_options(${KINSIM_SANITIZERS})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # Coverage for the fuzzers; the sanitizer runtime stubs it in the other executables.
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+endif()
 # The portable baseline is x86-64-v2; -DKINSIM_MARCH=native trades portability for speed.
 set(KINSIM_MARCH "" CACHE STRING "Value for -march (empty: compiler default)")
 
@@ -51,6 +64,9 @@ add_subdirectory(apps)
 if(KINSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(KINSIM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_subdirectory(tests/fuzz)
+  endif()
 endif()
 
 # ---- Installed CMake package: find_package(kinsim) -> kinsim::common, render, procedural,

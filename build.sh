@@ -4,6 +4,8 @@
 #   ./build.sh test    build, then run every test with ctest
 #   ./build.sh demo    build, then render (and analyse) the default scene into out/demo/
 #   ./build.sh install [PREFIX]   build, then install the libraries, CMake package and kinsim
+#   ./build.sh sanitize  build with clang, ASan and UBSan into build-sanitize/, run every test
+#   ./build.sh fuzz [SECONDS]    build the libFuzzer targets there, run each SECONDS (default 60)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -18,10 +20,12 @@ PACKAGES=(
   libpng-dev libjpeg-dev libtbb-dev libgtest-dev libbenchmark-dev assimp-testmodels
   slurm-wlm munge  # the one-node Slurm cluster of the dataset job-array test
 )
+# The sanitizer and fuzzing builds only.
+SANITIZE_PACKAGES=(clang-14 libfuzzer-14-dev)
 
 install_packages() {
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "${PACKAGES[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -33,7 +37,7 @@ install_packages() {
 }
 
 configure_and_build() {
-  install_packages
+  install_packages ${EXTRA_PACKAGES[@]+"${EXTRA_PACKAGES[@]}"}
   local launcher=()
   # A compiler cache, when the machine has one, makes rebuilds of unchanged files free; paths
   # under the checkout are hashed relative to it, so every clone shares the cache.
@@ -43,6 +47,40 @@ configure_and_build() {
   fi
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@"
   cmake --build "$BUILD_DIR" -j "$JOBS"
+}
+
+# The sanitizer build: clang (for libFuzzer), ASan + UBSan, its own folder.
+configure_sanitized() {
+  BUILD_DIR=${KINSIM_SANITIZE_DIR:-build-sanitize}
+  EXTRA_PACKAGES=("${SANITIZE_PACKAGES[@]}")
+  CC=clang-14 CXX=clang++-14 configure_and_build -DKINSIM_SANITIZE=ON "$@"
+}
+
+# Leaks are reported too; an error of either sanitizer fails the test that hit it.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+
+run_fuzzers() {
+  local seconds=${1:-60}
+  local failed=0
+  for target in "$BUILD_DIR"/tests/fuzz/fuzz_*; do
+    [ -x "$target" ] || continue
+    local name
+    name=$(basename "$target")
+    local corpus="tests/fuzz/corpus/${name#fuzz_}"
+    local work="$BUILD_DIR/fuzz-corpus/${name#fuzz_}"
+    mkdir -p "$work"
+    echo "build.sh: $name for ${seconds} s (seeds: $corpus)" >&2
+    # New inputs go to the build folder's corpus; the repository's seeds stay as committed.
+    if ! "$target" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
+        -print_final_stats=1 -artifact_prefix="$BUILD_DIR/fuzz-" "$work" "$corpus" \
+        >"$BUILD_DIR/$name.log" 2>&1; then
+      echo "build.sh: $name found a failure; see $BUILD_DIR/$name.log and $BUILD_DIR/fuzz-*" >&2
+      tail -40 "$BUILD_DIR/$name.log" >&2
+      failed=1
+    fi
+  done
+  return $failed
 }
 
 cmd=${1:-build}
@@ -65,8 +103,16 @@ case "$cmd" in
     configure_and_build -DCMAKE_INSTALL_PREFIX="$prefix"
     cmake --install "$BUILD_DIR"
     ;;
+  sanitize)
+    configure_sanitized
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" "$@"
+    ;;
+  fuzz)
+    configure_sanitized
+    run_fuzzers "${1:-60}"
+    ;;
   *)
-    echo "usage: ./build.sh build|test|demo|install [PREFIX]" >&2
+    echo "usage: ./build.sh build|test|demo|install [PREFIX]|sanitize|fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac

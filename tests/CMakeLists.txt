@@ -37,6 +37,12 @@ if(TARGET kinsim_harness_tests)
 endif()
 kinsim_test_folder(kinsim_recognition_tests recognition kinsim::recognition
   nlohmann_json::nlohmann_json)
+# The readers of untrusted input as the fuzz targets call them (tests/fuzz/), and the test that
+# reads every input of the fuzz corpora again.
+add_library(kinsim_fuzz_readers STATIC fuzz/fuzz_readers.cpp)
+target_link_libraries(kinsim_fuzz_readers PUBLIC kinsim::core kinsim::render kinsim::dataset
+  kinsim::recognition nlohmann_json::nlohmann_json PRIVATE kinsim_warnings)
+kinsim_test_folder(kinsim_fuzz_corpus_tests fuzz kinsim_fuzz_readers)
 # The fast golden cases (< 30 s); `kinsim golden check` without --fast runs the full set.
 add_test(NAME golden_check_fast
   COMMAND $<TARGET_FILE:kinsim> golden check --fast --golden-dir ${PROJECT_SOURCE_DIR}/golden)

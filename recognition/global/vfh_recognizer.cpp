@@ -13,12 +13,6 @@ namespace {
 
 constexpr const char* kMagic = "kinsim-vfh-model 1";
 
-std::uint64_t fnv1a(const std::string& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ull;
-  return h;
-}
-
 const char* mode_name(core::VfhMode mode) {
   return mode == core::VfhMode::kCorrected ? "corrected" : "pcl-compatible";
 }
@@ -75,13 +69,19 @@ std::string VfhRecognizer::serialize() const {
       {"svm",
        {{"c", p.c}, {"gamma", p.gamma}, {"cv_accuracy", svm_.cross_validation().best_accuracy}}},
       {"sections", {{"svm", svm.size()}, {"views", records.size()}, {"features", features.size()}}},
-      {"fnv1a", std::to_string(fnv1a(payload))}};
+      {"fnv1a", std::to_string(payload_checksum(payload))}};
   // Written only when on, so models without smoothing keep their bytes.
   if (descriptor_.smoothing_half_angle > 0) {
     header["descriptor"]["smoothing_half_angle"] = descriptor_.smoothing_half_angle;
     header["descriptor"]["smoothing_sigmas"] = descriptor_.smoothing_sigmas;
   }
   return std::string(kMagic) + "\n" + header.dump() + "\n" + payload;
+}
+
+std::uint64_t VfhRecognizer::payload_checksum(const std::string& payload) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : payload) h = (h ^ c) * 0x100000001b3ull;
+  return h;
 }
 
 VfhRecognizer VfhRecognizer::deserialize(const std::string& bytes) {
@@ -124,7 +124,7 @@ VfhRecognizer VfhRecognizer::deserialize(const std::string& bytes) {
     throw std::runtime_error("model truncated or padded: " + std::to_string(payload.size()) +
                              " bytes after the header, the sections add up to " +
                              std::to_string(svm_size + views_size + features_size));
-  if (std::to_string(fnv1a(payload)) != checksum)
+  if (std::to_string(payload_checksum(payload)) != checksum)
     throw std::runtime_error("model corrupted: its checksum does not match");
   SvmClassifier svm = SvmClassifier::deserialize(payload.substr(0, svm_size));
   VfhViewDatabase db = VfhViewDatabase::from_parts(payload.substr(svm_size, views_size),

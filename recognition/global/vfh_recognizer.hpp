@@ -4,6 +4,7 @@
 /// instance and the pose of the closest training views). Saved as one file.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,8 @@ class VfhRecognizer {
   /// std::runtime_error with one line saying what is wrong.
   std::string serialize() const;
   static VfhRecognizer deserialize(const std::string& bytes);
+  /// The checksum the header's "fnv1a" holds: FNV-1a 64 of everything after the header line.
+  static std::uint64_t payload_checksum(const std::string& payload);
 
  private:
   VfhRecognizer(VfhViewDatabase database, const ObjectVfhOptions& descriptor, SvmClassifier svm);

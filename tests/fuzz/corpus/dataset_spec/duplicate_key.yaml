@@ -1,0 +1,6 @@
+description: broken
+seed: 5
+sensors: [kinect-qvga]
+views: {azimuths_deg: [0, 90], distances: [1.0]}
+models:
+  - {generator: chair, count: 1, count: 2}

@@ -1,0 +1,2 @@
+model: kinect
+matching_width: 640
