@@ -1,15 +1,18 @@
 # kinsim::harness — what the kinsim command runs, as a library in rooms: benchmarks (bench/),
 # golden checks (golden/, one file per case family, named as its JSON), the experiments
-# (experiments/, their shape toolkit in experiments/shapes/), the noise and motion validations
-# (validation/), the pictures they draw (pictures/) and the runs of the file-in, file-out
-# subcommands (tools/). No CLI11 here: the command line binds these functions' plain option
-# structs in apps/kinsim/.
+# (experiments/; shapes/, caran/, retrieval/ and tabletop/ hold an experiment's parts), the
+# noise and motion validations (validation/), the pictures they draw (pictures/) and the runs
+# of the file-in, file-out subcommands (tools/). No CLI11 here: the command line binds these
+# functions' plain option structs in apps/kinsim/.
 file(GLOB KINSIM_HARNESS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/experiments/shapes/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/experiments/caran/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/experiments/retrieval/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/experiments/tabletop/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pictures/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)

@@ -13,7 +13,10 @@ namespace kinsim::harness {
 struct OnlineSequence {
   std::string name;         ///< "ball", "cylinder", ...
   std::string shape_class;  ///< the class the system should name (shape_class_names())
-  std::string yaml;         ///< the scene file's text
+  ShapeSpec shape;          ///< the moving object's shape
+  double z = 0;             ///< m, the height of the shape's origin above the floor
+  bool upright = false;     ///< turned 90 degrees about y (the torus stands on its rim)
+  int frames = 0;           ///< at 30 fps, the shape moving 1 m/s sideways
 };
 
 /// The four sequences; `frames` frames at 30 fps each, the shape moving 1 m/s sideways.

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <utility>
+
+#include "common/numbers.hpp"
 
 namespace kinsim::harness {
 
@@ -36,9 +37,7 @@ std::string shown(const json& v) {
 }
 
 std::string tolerance_text(const Tolerance& t) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "tolerance %g%% or %g", 100 * t.relative, t.absolute);
-  return buf;
+  return "tolerance " + general(100 * t.relative) + "% or " + general(t.absolute);
 }
 
 GoldenDifference differ(const std::string& path, const std::string& detail) {

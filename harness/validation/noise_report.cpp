@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/numbers.hpp"
 #include "common/stopwatch.hpp"
 #include "harness/pictures/svg_plot.hpp"
 #include "harness/usage.hpp"
@@ -32,41 +33,23 @@ json num(double v) {
 
 std::string mm(double m, int digits = 2) {
   if (!std::isfinite(m)) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, m * 1000);
-  return buf;
-}
-
-std::string fixed(double v, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
+  return fixed(m * 1000, digits);
 }
 
 std::string pct(double f) {
   if (!std::isfinite(f)) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f%%", 100 * f);
-  return buf;
+  return fixed(100 * f, 1) + "%";
 }
 
 std::string value(const NoiseCriterion& c, double v) {
   if (!std::isfinite(v)) return "-";
-  char buf[32];
-  if (c.unit == "m")
-    std::snprintf(buf, sizeof buf, "%.2f mm", v * 1000);
-  else
-    std::snprintf(buf, sizeof buf, "%.2f %s", v, c.unit.c_str());
-  return buf;
+  if (c.unit == "m") return fixed(v * 1000, 2) + " mm";
+  return fixed(v, 2) + " " + c.unit;
 }
 
 std::string tolerance(const NoiseCriterion& c) {
-  char buf[32];
-  if (c.relative)
-    std::snprintf(buf, sizeof buf, "%.0f%%", 100 * c.tolerance);
-  else
-    std::snprintf(buf, sizeof buf, "%.1f %s", c.tolerance, c.unit.c_str());
-  return buf;
+  if (c.relative) return fixed(100 * c.tolerance, 0) + "%";
+  return fixed(c.tolerance, 1) + " " + c.unit;
 }
 
 std::string report_md(const NoiseValidation& r, double seconds) {
@@ -138,98 +121,115 @@ std::string report_md(const NoiseValidation& r, double seconds) {
   return o.str();
 }
 
-void write_plots(const NoiseValidation& r, const std::filesystem::path& dir) {
-  const char* blue = "#1f77b4";
-  const char* orange = "#ff7f0e";
-  const char* green = "#2ca02c";
-  const char* red = "#d62728";
-  const char* grey = "#555555";
-  {
-    Plot p{"Axial noise of a plane facing the sensor", "depth z (m)", "sigma (mm)", {}, {}};
-    PlotSeries curve{"Nguyen et al. 2012", {}, {}, grey, true, false};
-    PlotSeries total{"+ quantization (expected)", {}, {}, grey, true, true};
-    const AxialNoiseConfig a;
-    for (double z = 0.5; z <= 4.05; z += 0.05) {
-      const double s = a.base + a.quadratic * (z - a.z_offset) * (z - a.z_offset);
-      const double step = z * z / (8 * r.fb);
-      curve.x.push_back(z), curve.y.push_back(1000 * s);
-      total.x.push_back(z),
-          total.y.push_back(1000 * std::sqrt(s * s + step * step / 12 + 1e-6 / 12));
-    }
-    PlotSeries axial{"kinsim, axial stage", {}, {}, blue, false, false};
-    PlotSeries all{"kinsim, every stage", {}, {}, orange, false, false};
-    for (const PlaneMeasurement& m : r.planes) {
-      if (m.sensor != "kinect-vga") continue;
-      axial.x.push_back(m.z), axial.y.push_back(1000 * m.sigma_axial);
-      all.x.push_back(m.z), all.y.push_back(1000 * m.sigma_total);
-    }
-    p.series = {curve, total, axial, all};
-    write_file_atomic(dir / "sigma_z.svg", p.svg());
+constexpr const char* kBlue = "#1f77b4";
+constexpr const char* kOrange = "#ff7f0e";
+constexpr const char* kGreen = "#2ca02c";
+constexpr const char* kRed = "#d62728";
+constexpr const char* kGrey = "#555555";
+
+/// sigma_z of the planes facing the sensor against Nguyen et al.'s curve.
+Plot sigma_z_plot(const NoiseValidation& r) {
+  Plot p{"Axial noise of a plane facing the sensor", "depth z (m)", "sigma (mm)", {}, {}};
+  PlotSeries curve{"Nguyen et al. 2012", {}, {}, kGrey, true, false};
+  PlotSeries total{"+ quantization (expected)", {}, {}, kGrey, true, true};
+  const AxialNoiseConfig a;
+  for (double z = 0.5; z <= 4.05; z += 0.05) {
+    const double s = a.base + a.quadratic * (z - a.z_offset) * (z - a.z_offset);
+    const double step = z * z / (8 * r.fb);
+    curve.x.push_back(z), curve.y.push_back(1000 * s);
+    total.x.push_back(z), total.y.push_back(1000 * std::sqrt(s * s + step * step / 12 + 1e-6 / 12));
   }
-  {
-    Plot p{"Spacing of depth levels", "depth z (m)", "spacing (mm)", {}, {}};
-    PlotSeries formula{"z^2 / (8 f b)", {}, {}, grey, true, false};
-    PlotSeries kh{"2.85e-3 z^2 (Khoshelham)", {}, {}, grey, true, true};
-    for (double z = 0.5; z <= 5.55; z += 0.05) {
-      formula.x.push_back(z), formula.y.push_back(1000 * z * z / (8 * r.fb));
-      kh.x.push_back(z), kh.y.push_back(1000 * 2.85e-3 * z * z);
-    }
-    PlotSeries sim{"kinsim VGA planes", {}, {}, blue, false, false};
-    PlotSeries qvga{"kinsim QVGA planes", {}, {}, green, false, false};
-    PlotSeries real{"real Kinect, office1.pcd", {}, {}, red, false, false};
-    for (const PlaneMeasurement& m : r.planes) {
-      PlotSeries& s = m.sensor == "kinect-vga" ? sim : qvga;
-      s.x.push_back(m.z), s.y.push_back(1000 * m.spacing_lattice);
-    }
-    for (const RealLevelBin& b : r.real_levels)
-      real.x.push_back(b.z_median), real.y.push_back(1000 * b.spacing);
-    p.series = {formula, kh, sim, qvga, real};
-    write_file_atomic(dir / "level_spacing.svg", p.svg());
-  }
-  {
-    Plot p{
-        "Axial noise of a plane at 1.5 m against incidence", "angle (deg)", "sigma (mm)", {}, {}};
-    PlotSeries expected{"Nguyen et al., per pixel", {}, {}, grey, true, false};
-    PlotSeries nominal{"Nguyen et al. at 1.5 m", {}, {}, grey, true, true};
-    PlotSeries axial{"kinsim, axial stage", {}, {}, blue, false, false};
-    PlotSeries all{"kinsim, every stage", {}, {}, orange, false, false};
-    for (const TiltMeasurement& m : r.tilts) {
-      expected.x.push_back(m.angle_deg), expected.y.push_back(1000 * m.sigma_expected);
-      nominal.x.push_back(m.angle_deg), nominal.y.push_back(1000 * m.sigma_nominal);
-      axial.x.push_back(m.angle_deg), axial.y.push_back(1000 * m.sigma_axial);
-      all.x.push_back(m.angle_deg), all.y.push_back(1000 * m.sigma_total);
-    }
-    p.series = {expected, nominal, axial, all};
-    write_file_atomic(dir / "incidence.svg", p.svg());
-    Plot d{
-        "Dropouts of a plane at 1.5 m against incidence", "angle (deg)", "no return (%)", {}, {}};
-    PlotSeries drop{"kinsim, every stage", {}, {}, red, true, false};
-    for (const TiltMeasurement& m : r.tilts)
-      drop.x.push_back(m.angle_deg), drop.y.push_back(100 * m.dropout_fraction);
-    d.series = {drop};
-    write_file_atomic(dir / "dropouts.svg", d.svg());
-  }
-  for (const ShadowMeasurement& m : r.shadows) {
+  PlotSeries axial{"kinsim, axial stage", {}, {}, kBlue, false, false};
+  PlotSeries all{"kinsim, every stage", {}, {}, kOrange, false, false};
+  for (const PlaneMeasurement& m : r.planes) {
     if (m.sensor != "kinect-vga") continue;
-    Plot p{"Middle row of the step edge (VGA): box at 1.0 m, wall at 1.5 m",
-           "column u (px)",
-           "depth (m, 0 = no return)",
-           {},
-           {}};
-    PlotSeries gt{"ground truth", {}, {}, grey, true, true};
-    PlotSeries shadow{"shadow stage", {}, {}, blue, true, false};
-    PlotSeries full{"every stage", {}, {}, orange, true, false};
-    const int u0 = std::max(0, m.box_left_u - 60),
-              u1 = std::min(int(m.gt_row.size()), m.box_left_u + 40);
-    for (int u = u0; u < u1; ++u) {
-      gt.x.push_back(u), gt.y.push_back(m.gt_row[u]);
-      shadow.x.push_back(u), shadow.y.push_back(m.shadow_row[u]);
-      full.x.push_back(u), full.y.push_back(m.full_row[u]);
-    }
-    p.series = {gt, full, shadow};
-    p.markers = {{m.box_left_u - m.expected_px, "predicted band"}, {m.box_left_u, "box edge"}};
-    write_file_atomic(dir / "shadow_band.svg", p.svg());
+    axial.x.push_back(m.z), axial.y.push_back(1000 * m.sigma_axial);
+    all.x.push_back(m.z), all.y.push_back(1000 * m.sigma_total);
   }
+  p.series = {curve, total, axial, all};
+  return p;
+}
+
+/// The spacing of the depth levels against z^2 / (8 f b), Khoshelham's fit and the real cloud.
+Plot level_spacing_plot(const NoiseValidation& r) {
+  Plot p{"Spacing of depth levels", "depth z (m)", "spacing (mm)", {}, {}};
+  PlotSeries formula{"z^2 / (8 f b)", {}, {}, kGrey, true, false};
+  PlotSeries kh{"2.85e-3 z^2 (Khoshelham)", {}, {}, kGrey, true, true};
+  for (double z = 0.5; z <= 5.55; z += 0.05) {
+    formula.x.push_back(z), formula.y.push_back(1000 * z * z / (8 * r.fb));
+    kh.x.push_back(z), kh.y.push_back(1000 * 2.85e-3 * z * z);
+  }
+  PlotSeries sim{"kinsim VGA planes", {}, {}, kBlue, false, false};
+  PlotSeries qvga{"kinsim QVGA planes", {}, {}, kGreen, false, false};
+  PlotSeries real{"real Kinect, office1.pcd", {}, {}, kRed, false, false};
+  for (const PlaneMeasurement& m : r.planes) {
+    PlotSeries& s = m.sensor == "kinect-vga" ? sim : qvga;
+    s.x.push_back(m.z), s.y.push_back(1000 * m.spacing_lattice);
+  }
+  for (const RealLevelBin& b : r.real_levels)
+    real.x.push_back(b.z_median), real.y.push_back(1000 * b.spacing);
+  p.series = {formula, kh, sim, qvga, real};
+  return p;
+}
+
+/// sigma_z of the tilted planes against the incidence angle.
+Plot incidence_plot(const NoiseValidation& r) {
+  Plot p{"Axial noise of a plane at 1.5 m against incidence", "angle (deg)", "sigma (mm)", {}, {}};
+  PlotSeries expected{"Nguyen et al., per pixel", {}, {}, kGrey, true, false};
+  PlotSeries nominal{"Nguyen et al. at 1.5 m", {}, {}, kGrey, true, true};
+  PlotSeries axial{"kinsim, axial stage", {}, {}, kBlue, false, false};
+  PlotSeries all{"kinsim, every stage", {}, {}, kOrange, false, false};
+  for (const TiltMeasurement& m : r.tilts) {
+    expected.x.push_back(m.angle_deg), expected.y.push_back(1000 * m.sigma_expected);
+    nominal.x.push_back(m.angle_deg), nominal.y.push_back(1000 * m.sigma_nominal);
+    axial.x.push_back(m.angle_deg), axial.y.push_back(1000 * m.sigma_axial);
+    all.x.push_back(m.angle_deg), all.y.push_back(1000 * m.sigma_total);
+  }
+  p.series = {expected, nominal, axial, all};
+  return p;
+}
+
+/// The tilted planes' dropouts against the incidence angle.
+Plot dropout_plot(const NoiseValidation& r) {
+  Plot d{"Dropouts of a plane at 1.5 m against incidence", "angle (deg)", "no return (%)", {}, {}};
+  PlotSeries drop{"kinsim, every stage", {}, {}, kRed, true, false};
+  for (const TiltMeasurement& m : r.tilts)
+    drop.x.push_back(m.angle_deg), drop.y.push_back(100 * m.dropout_fraction);
+  d.series = {drop};
+  return d;
+}
+
+/// The step edge's middle row: ground truth, the shadow stage and every stage, with the
+/// predicted band.
+Plot shadow_band_plot(const ShadowMeasurement& m) {
+  Plot p{"Middle row of the step edge (VGA): box at 1.0 m, wall at 1.5 m",
+         "column u (px)",
+         "depth (m, 0 = no return)",
+         {},
+         {}};
+  PlotSeries gt{"ground truth", {}, {}, kGrey, true, true};
+  PlotSeries shadow{"shadow stage", {}, {}, kBlue, true, false};
+  PlotSeries full{"every stage", {}, {}, kOrange, true, false};
+  const int u0 = std::max(0, m.box_left_u - 60),
+            u1 = std::min(int(m.gt_row.size()), m.box_left_u + 40);
+  for (int u = u0; u < u1; ++u) {
+    gt.x.push_back(u), gt.y.push_back(m.gt_row[u]);
+    shadow.x.push_back(u), shadow.y.push_back(m.shadow_row[u]);
+    full.x.push_back(u), full.y.push_back(m.full_row[u]);
+  }
+  p.series = {gt, full, shadow};
+  p.markers = {{m.box_left_u - m.expected_px, "predicted band"}, {m.box_left_u, "box edge"}};
+  return p;
+}
+
+void write_plots(const NoiseValidation& r, const std::filesystem::path& dir) {
+  write_file_atomic(dir / "sigma_z.svg", sigma_z_plot(r).svg());
+  write_file_atomic(dir / "level_spacing.svg", level_spacing_plot(r).svg());
+  write_file_atomic(dir / "incidence.svg", incidence_plot(r).svg());
+  write_file_atomic(dir / "dropouts.svg", dropout_plot(r).svg());
+  for (const ShadowMeasurement& m : r.shadows)
+    if (m.sensor == "kinect-vga")
+      write_file_atomic(dir / "shadow_band.svg", shadow_band_plot(m).svg());
   const Picture pic = depth_picture(r.step_edge_depth, r.sensor);
   write_png_rgb8(dir / "step_edge.png", pic.width, pic.height, pic.rgb.data());
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 
+#include "common/numbers.hpp"
 #include "core/io/pcd_cloud.hpp"
 #include "render/noise/axial_noise.hpp"
 #include "render/noise/disparity_quantizer.hpp"
@@ -118,14 +119,6 @@ double level_spacing(const std::vector<double>& values, int min_count, int* leve
   std::vector<double> gaps;
   for (std::size_t k = 1; k < kept.size(); ++k) gaps.push_back(kept[k] - kept[k - 1]);
   return median(gaps);
-}
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
 }
 
 std::string plane_yaml(double z, double angle_deg) {

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 
 #include <nlohmann/json.hpp>
 
+#include "common/numbers.hpp"
 #include "core/io/pcd_cloud.hpp"
 #include "core/normals/normal_estimation.hpp"
 #include "core/search/organized_search.hpp"
@@ -32,9 +32,7 @@ double median(std::vector<double> v) {
 }
 
 std::string g9(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
+  return general(v, 9);
 }
 
 /// Points are shared by the area: 20000 at VGA, 5000 at QVGA.

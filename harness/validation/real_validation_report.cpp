@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/numbers.hpp"
 #include "common/atomic_file.hpp"
 #include "harness/pictures/svg_plot.hpp"
 
@@ -15,9 +16,7 @@ namespace {
 
 std::string fmt(double v, int digits, double scale = 1.0) {
   if (!std::isfinite(v)) return "-";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v * scale);
-  return buf;
+  return fixed(v * scale, digits);
 }
 
 std::string mm(double m, int digits = 2) {

@@ -1,4 +1,4 @@
-#include "harness/experiments/tabletop_rig.hpp"
+#include "harness/experiments/tabletop/tabletop_rig.hpp"
 
 #include <cmath>
 
