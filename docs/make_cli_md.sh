@@ -157,26 +157,39 @@ T
 cat <<'T'
 ```
 kinsim render [SCENE.yaml] --out DIR [--sensor kinect-vga|kinect-qvga] [--frames N] [--seed S]
-              [--noise none|kinect|kinect-fast | --noise-profile P] [--threads N] [--layout kinsim|tum] [--viewpoint sensor|world]
-              [--strategy instanced|flattened] [--no-preview]
+              [--noise none|kinect|kinect-fast|kinect-white | --noise-profile P] [--threads N]
+              [--layout kinsim|tum] [--viewpoint sensor|world] [--strategy instanced|flattened]
+              [--no-preview]
 kinsim convert MESH OUT.pcd|OUT.ply [--sample N] [--seed S]
 kinsim normals IN.pcd OUT.pcd --radius R [--method exact|fast] [--threads N]
-kinsim mesh chair|table|bookshelf|plane|corner|edge|cylinder|sphere|cone|torus OUT.glb|.gltf|.obj|.ply
-            [--seed S]
+kinsim describe IN.pcd OUT.pcd --descriptor pfh|fpfh|vfh|cvfh [--radius R] [--indices FILE]
+                [--vfh-mode pcl-compatible|corrected] [cvfh options, see --help] [--threads N]
+kinsim mesh GENERATOR OUT.glb|.gltf|.obj|.ply [--seed S]
+            (GENERATOR: chair|table|bookshelf|plane|corner|edge|cylinder|sphere|cone|torus|
+             mug|bowl|box|can|bottle|ball|funnel|ring)
 kinsim dataset SPEC.yaml --out DIR [--shard I --num-shards N] [--threads N]
 kinsim dataset --merge DIR | --verify DIR
-kinsim bench render [--scene SCENE] [--sensor ...] [--threads N] [--frames N] [--json FILE]
-kinsim bench core [--cloud FRAME.pcd] [--sensor ...] [--radii R,...] [--sections S,...]
-                  [--repeat N] [--pcl-repeat N] [--threads N] [--json FILE] [--plots DIR]
-kinsim validate-noise [--out DIR]
-kinsim validate-real REAL.pcd... [--out DIR] [--noise MODEL | --noise-profile P] [--seed S]
+kinsim bench render|core|motion|pipeline [--scene SCENE] [--sensor kinect-vga|kinect-qvga]
+             [--threads N] [--frames N] [--json FILE]
+kinsim bench core [--cloud FRAME.pcd] [--radii R,...] [--sections S,...] [--repeat N]
+                  [--pcl-repeat N] [--plots DIR] [...]
+kinsim bench all --out DIR [--quick] [...]
+kinsim validate-noise [--out DIR] [--golden FILE] [--threads N]
+kinsim validate-real REAL.pcd... [--out DIR] [--noise kinect|kinect-fast | --noise-profile P]
+                     [--seed S] [--threads N]
 kinsim noise fit REAL.pcd... --out PROFILE.yaml [--model kinect|kinect-fast] [--rounds N]
+                 [--seed S] [--threads N]
 kinsim motion PREV.pcd CUR.pcd --out DIR [--threads N] [detector options, see --help]
 kinsim validate-motion [SCENE.yaml] [--out DIR] [--golden FILE] [--pictures] [--threads N]
-kinsim bench motion [--sensor ...] [--threads N] [--frames N] [--json FILE]
-kinsim bench pipeline [--sensor ...] [--threads N] [--frames N] [--json FILE]
-kinsim experiment shapes|online [--out DIR] [--full] [--seed S] [--threads N]
-kinsim demo [--out DIR]
+                       [render and detector options, see --help]
+kinsim experiment caran|shapes|retrieval|tabletop|online [--out DIR] [--full] [--seed S]
+                  [--threads N] [--quiet]
+kinsim golden check|update [--fast] [--case NAME]... [--golden-dir DIR] [--threads N] [--list]
+kinsim train SPEC.yaml --out MODEL [--data DIR] [--split NAME]... [--folds N] [--threads N]
+kinsim classify MODEL CLOUD.pcd [--min-cluster N] [--threads N]
+kinsim recognize MODEL CLOUD.pcd [--k N] [--nearest-distance] [--camera-pose X Y Z QW QX QY QZ]
+                 [re-ranking options, see --help] [--threads N]
+kinsim demo [--out DIR] [--threads N]
 kinsim --help | --version | SUBCOMMAND --help
 ```
 

@@ -12,7 +12,6 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
-#include <limits>
 #include <memory>
 
 #include "common/huge_pages.hpp"
@@ -45,35 +44,15 @@ void point_spfh(const Eigen::Vector3f& p, const Eigen::Vector3f& np,
   const detail::PairTargets targets = nb.targets();
   detail::pair_bin_codes(kHistogram, source, targets, k, /*source_first_in_pcl=*/true,
                          codes.data());
-  /// A code's three bytes index the 33 bins; special codes count into entry 33. Four count
-  /// tables, taken in turn, so runs of pairs in the same bins (a plane) do not wait on each
-  /// other's increments.
+  /// A code's three bytes index the 33 bins; special codes count into entry 33, in four count
+  /// tables (count_pair_codes).
   constexpr std::int32_t kSpecialBins = kSignature | kSignature << 8 | kSignature << 16;
   std::array<std::array<std::uint32_t, kSignature + 1>, 4> counts{};
-  std::size_t m = 0;
-  for (std::size_t j = 0; j < k; ++j) {
-    const std::int32_t code = codes[j];
-    const bool is_special = detail::is_special(code);
-    special[m] = std::uint32_t(j);
-    m += is_special;
-    const std::int32_t c = is_special ? kSpecialBins : code;
-    std::uint32_t* table = counts[j & 3].data();
-    ++table[c & 255], ++table[(c >> 8) & 255], ++table[c >> 16];
-  }
-  if (m > 0) {
-    detail::settle_special_codes(kHistogram, source, targets, k, special.data(), m, codes.data());
-    for (std::size_t s = 0; s < m; ++s) {
-      const std::size_t j = special[s];
-      std::int32_t c = codes[j];
-      int bins[3];
-      if (c == detail::kNeedsExactPath)
-        c = detail::exact_pair_bins(p, np, {nb.x[j], nb.y[j], nb.z[j]},
-                                    {nb.nx[j], nb.ny[j], nb.nz[j]}, kBins, bins)
-                ? detail::plain_code(kHistogram, bins)
-                : detail::kNoFeature;
-      if (c >= 0) ++counts[0][c & 255], ++counts[0][(c >> 8) & 255], ++counts[0][c >> 16];
-    }
-  }
+  detail::count_pair_codes(kHistogram, source, targets, k, codes.data(), special.data(),
+                           kSpecialBins, [&counts](std::size_t table, std::int32_t c) {
+                             std::uint32_t* t = counts[table].data();
+                             ++t[c & 255], ++t[(c >> 8) & 255], ++t[c >> 16];
+                           });
   sums.reset(100.0f / static_cast<float>(k - 1));
   for (int b = 0; b < kSignature; ++b)
     h[b] = sums(std::uint64_t(counts[0][b]) + counts[1][b] + counts[2][b] + counts[3][b]);
@@ -157,22 +136,14 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
   });
 
   std::vector<FpfhSignature> out = huge_page_vector<FpfhSignature>(indices.size());
-  parallel_for_chunks(indices.size(), threads, 64, [&](std::size_t b, std::size_t e) {
-    detail::Neighbourhood nb;
-    std::vector<int> nb_rows;
-    for (std::size_t k = b; k < e; ++k) {
-      const int q = indices[k];
-      if (in.points[q].allFinite()) finder.find(std::size_t(q), radius, nb);
-      if (!in.points[q].allFinite() || nb.size() == 0) {
-        out[k].fill(std::numeric_limits<float>::quiet_NaN());
-        continue;
-      }
-      detail::NeighbourhoodFinder::sort_pcl_order(nb);
-      nb_rows.resize(nb.size());
-      for (std::size_t j = 0; j < nb.size(); ++j) nb_rows[j] = row[nb.index[j]];
-      weight_spfh(spfh.data(), nb_rows.data(), nb.sqr_distance.data(), nb.size(), out[k].data());
-    }
-  });
+  detail::describe_queries<std::vector<int>>(
+      in, finder, indices, radius, threads, 64, out,
+      [&](std::size_t k, const detail::Neighbourhood& nb, std::vector<int>& nb_rows) {
+        nb_rows.resize(nb.size());
+        for (std::size_t j = 0; j < nb.size(); ++j) nb_rows[j] = row[nb.index[j]];
+        weight_spfh(spfh.data(), nb_rows.data(), nb.sqr_distance.data(), nb.size(),
+                    out[k].data());
+      });
   return out;
 }
 

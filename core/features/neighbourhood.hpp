@@ -7,8 +7,10 @@
 /// not need (their bins are counts). Any other search is asked through RadiusSearch.
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
+#include "common/parallel.hpp"
 #include "core/features/descriptors.hpp"
 #include "core/features/pair_bins.hpp"
 
@@ -51,6 +53,30 @@ class NeighbourhoodFinder {
   const OrganizedWindowSearch* organized_ = nullptr;
   std::vector<float> x_, y_, z_, nx_, ny_, nz_;
 };
+
+/// The per-query loop of PFH and FPFH: the queries `indices` in chunks of `grain` on `threads`
+/// threads, each valid query's neighbourhood in PCL's order passed to
+/// `describe(k, neighbourhood, scratch)` to fill out[k]; a query that is not a valid point or
+/// has no neighbour gets NaN. `Scratch` is default-constructed once per chunk.
+template <class Scratch, class Signature, class Describe>
+void describe_queries(const DescriptorInput& in, const NeighbourhoodFinder& finder,
+                      const std::vector<int>& indices, float radius, int threads,
+                      std::size_t grain, std::vector<Signature>& out, Describe describe) {
+  parallel_for_chunks(indices.size(), threads, grain, [&](std::size_t b, std::size_t e) {
+    Neighbourhood nb;
+    Scratch scratch;
+    for (std::size_t k = b; k < e; ++k) {
+      const int q = indices[k];
+      if (in.points[q].allFinite()) finder.find(std::size_t(q), radius, nb);
+      if (!in.points[q].allFinite() || nb.size() == 0) {
+        out[k].fill(std::numeric_limits<float>::quiet_NaN());
+        continue;
+      }
+      NeighbourhoodFinder::sort_pcl_order(nb);
+      describe(k, nb, scratch);
+    }
+  });
+}
 
 }  // namespace detail
 }  // namespace kinsim::core

@@ -71,4 +71,39 @@ bool exact_pair_bins(const Eigen::Vector3f& p1, const Eigen::Vector3f& n1,
                      const Eigen::Vector3f& p2, const Eigen::Vector3f& n2, int subdivisions,
                      int bins[3]);
 
+/// What PFH and SPFH do with one source's codes[0..count) from pair_bin_codes: every pair is
+/// counted by `add(table, code)` into table j & 3 (four count tables taken in turn, so runs of
+/// pairs in one bin do not wait on each other's increments), a special pair as `special_slot`
+/// and listed in `special`; then the special pairs are settled (settle_special_codes, then the
+/// exact path) and each that has a feature is counted again, into table 0, by its code.
+template <class Add>
+void count_pair_codes(PairHistogram histogram, const PairSource& source,
+                      const PairTargets& targets, std::size_t count, std::int32_t* codes,
+                      std::uint32_t* special, std::int32_t special_slot, Add add) {
+  std::size_t m = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::int32_t c = codes[j];
+    const bool is_special_code = is_special(c);
+    special[m] = std::uint32_t(j);
+    m += is_special_code;
+    add(j & 3, is_special_code ? special_slot : c);
+  }
+  if (m == 0) return;
+  settle_special_codes(histogram, source, targets, count, special, m, codes);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t j = special[k];
+    std::int32_t c = codes[j];
+    if (c == kNeedsExactPath) {
+      int bins[3];
+      c = exact_pair_bins({source.x, source.y, source.z}, {source.nx, source.ny, source.nz},
+                          {targets.x[j], targets.y[j], targets.z[j]},
+                          {targets.nx[j], targets.ny[j], targets.nz[j]}, subdivisions(histogram),
+                          bins)
+              ? plain_code(histogram, bins)
+              : kNoFeature;
+    }
+    if (c >= 0) add(0, c);
+  }
+}
+
 }  // namespace kinsim::core::detail

@@ -10,9 +10,7 @@
 
 #include <array>
 #include <cstdint>
-#include <limits>
 
-#include "common/parallel.hpp"
 #include "core/features/descriptor_detail.hpp"
 #include "core/features/descriptors.hpp"
 #include "core/features/neighbourhood.hpp"
@@ -26,8 +24,7 @@ namespace {
 constexpr auto kHistogram = detail::PairHistogram::kPfh;
 constexpr int kBins = 125;
 
-/// Pair counts per bin. Four tables, taken in turn, so runs of pairs in one bin (a plane) do
-/// not wait on each other's increments; the last entry absorbs special codes.
+/// Pair counts per bin in four tables (count_pair_codes); the last entry absorbs special codes.
 struct PairCounts {
   std::array<std::array<std::uint32_t, kBins + 1>, 4> table{};
   std::uint64_t total(int b) const {
@@ -43,29 +40,8 @@ void count_pairs_of(const detail::Neighbourhood& nb, std::size_t i,
   const detail::PairTargets targets = nb.targets();
   detail::pair_bin_codes(kHistogram, source, targets, i, /*source_first_in_pcl=*/true,
                          codes.data());
-  std::size_t m = 0;
-  for (std::size_t j = 0; j < i; ++j) {
-    const std::int32_t c = codes[j];
-    const bool is_special = detail::is_special(c);
-    special[m] = std::uint32_t(j);
-    m += is_special;
-    ++counts.table[j & 3][is_special ? kBins : c];
-  }
-  if (m == 0) return;
-  detail::settle_special_codes(kHistogram, source, targets, i, special.data(), m, codes.data());
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::size_t j = special[k];
-    std::int32_t c = codes[j];
-    if (c == detail::kNeedsExactPath) {
-      int bins[3];
-      c = detail::exact_pair_bins({nb.x[i], nb.y[i], nb.z[i]}, {nb.nx[i], nb.ny[i], nb.nz[i]},
-                                  {nb.x[j], nb.y[j], nb.z[j]}, {nb.nx[j], nb.ny[j], nb.nz[j]},
-                                  detail::subdivisions(kHistogram), bins)
-              ? detail::plain_code(kHistogram, bins)
-              : detail::kNoFeature;
-    }
-    if (c >= 0) ++counts.table[0][c];
-  }
+  detail::count_pair_codes(kHistogram, source, targets, i, codes.data(), special.data(), kBins,
+                           [&counts](std::size_t t, std::int32_t c) { ++counts.table[t][c]; });
 }
 
 void point_pfh(const detail::Neighbourhood& nb, std::vector<std::int32_t>& codes,
@@ -89,22 +65,16 @@ std::vector<PfhSignature> compute_pfh(const DescriptorInput& in, const std::vect
   detail::check_query_indices(indices, in.points.size());
   const detail::NeighbourhoodFinder finder(in);
   std::vector<PfhSignature> out(indices.size());
-  parallel_for_chunks(indices.size(), threads, 1, [&](std::size_t b, std::size_t e) {
-    detail::Neighbourhood nb;
+  struct Scratch {
     std::vector<std::int32_t> codes;
     std::vector<std::uint32_t> special;
-    for (std::size_t k = b; k < e; ++k) {
-      const int q = indices[k];
-      if (in.points[q].allFinite()) finder.find(std::size_t(q), radius, nb);
-      if (!in.points[q].allFinite() || nb.size() == 0) {
-        out[k].fill(std::numeric_limits<float>::quiet_NaN());
-        continue;
-      }
-      detail::NeighbourhoodFinder::sort_pcl_order(nb);
-      finder.gather_geometry(nb);
-      point_pfh(nb, codes, special, out[k]);
-    }
-  });
+  };
+  detail::describe_queries<Scratch>(
+      in, finder, indices, radius, threads, 1, out,
+      [&](std::size_t k, detail::Neighbourhood& nb, Scratch& s) {
+        finder.gather_geometry(nb);
+        point_pfh(nb, s.codes, s.special, out[k]);
+      });
   return out;
 }
 

@@ -306,143 +306,211 @@ struct CastSetup {
   double fx = 0, fy = 0;
 };
 
-/// The tile kernel: row `ty` of 4x4 tiles, each traced as one 16-ray packet and shaded as soon
-/// as it returns, straight into the frame (four short runs of each array, which stay in cache
-/// while the strip is traced). A packet on one flat-shaded surface is shaded as arrays
-/// (UniformTile), any other pixel by pixel.
-void cast_tile_row(const CastSetup& s, Frame& frame, std::size_t ty) {
-  // Copies in locals: the stores into the packet and the frame could otherwise alias the
-  // set-up's fields and force a reload of each after every store.
-  const int W = s.width, H = s.height, tiles_x = s.tiles_x;
+/// The frame's arrays as raw pointers: stores through the byte-sized arrays would otherwise
+/// make the compiler reload every vector's data pointer after each store.
+struct FrameArrays {
+  float* depth;
+  float* gt_depth;
+  Eigen::Vector3f* points;
+  Eigen::Vector3f* normals;
+  std::uint16_t* class_id;
+  std::uint16_t* instance_id;
+  Rgb8* rgb;
+  std::uint8_t* motion;
+};
+
+FrameArrays frame_arrays(Frame& frame) {
+  return {frame.depth.data(),    frame.gt_depth.data(),    frame.points.data(),
+          frame.normals.data(),  frame.class_id.data(),    frame.instance_id.data(),
+          frame.rgb.data(),      frame.motion.data()};
+}
+
+/// One 4x4 tile's 16-ray packet, and each lane's optical ray (x, y, 1).
+struct Packet {
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) int valid[16];
+  float lane_rx[16], lane_ry[16];
+};
+
+/// Step 1: the packet of tile (tx, ty): each lane's optical ray (jittered where the set-up
+/// has offsets), turned into the world. Lanes outside the frame are invalid.
+inline void aim_packet(const CastSetup& s, int tx, int ty, Packet& p) {
+  // Copies in locals: the stores into the packet could otherwise alias the set-up's fields
+  // and force a reload of each after every store.
+  const int W = s.width, H = s.height;
   const Eigen::Matrix3f& R = s.R;
   const float r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2), r10 = R(1, 0), r11 = R(1, 1),
               r12 = R(1, 2), r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
   const float ox = s.origin.x(), oy = s.origin.y(), oz = s.origin.z();
   const float* const ray_x = s.rx;
   const float* const ray_y = s.ry;
-  const RTCScene scene = s.scene;
+  const Eigen::Vector2f* const jitter_px = s.jitter_px;
+  const double fx = s.fx, fy = s.fy;
+  float* const lane_rx = p.lane_rx;
+  float* const lane_ry = p.lane_ry;
+  RTCRayHit16& rh = p.rh;
+  for (int k = 0; k < 16; ++k) {
+    const int u = tx * kTile + (k & 3), v = ty * kTile + (k >> 2);
+    p.valid[k] = (u < W && v < H) ? -1 : 0;
+    const int uc = std::min(u, W - 1), vc = std::min(v, H - 1);
+    lane_rx[k] = ray_x[uc], lane_ry[k] = ray_y[vc];
+    if (jitter_px) {
+      const Eigen::Vector2f& j = jitter_px[std::size_t(vc) * W + uc];
+      lane_rx[k] += float(j.x() / fx), lane_ry[k] += float(j.y() / fy);
+    }
+  }
+  // d = R * (x, y, 1) as Eigen's fixed-size product sums it; a loop that vectorizes.
+  for (int k = 0; k < 16; ++k) {
+    const float x = lane_rx[k], y = lane_ry[k];
+    rh.ray.org_x[k] = ox, rh.ray.org_y[k] = oy, rh.ray.org_z[k] = oz;
+    rh.ray.dir_x[k] = r00 * x + (r01 * y + r02);
+    rh.ray.dir_y[k] = r10 * x + (r11 * y + r12);
+    rh.ray.dir_z[k] = r20 * x + (r21 * y + r22);
+    rh.ray.tnear[k] = 0.0f;
+    rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
+    rh.ray.time[k] = 0.0f;
+    rh.ray.mask[k] = 0xFFFFFFFFu;
+    rh.ray.id[k] = unsigned(k);
+    rh.ray.flags[k] = 0;
+    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+/// Step 2: whether the traced packet lies whole inside the frame and on one flat-shaded
+/// surface (most packets do); `first` is that surface.
+inline bool uniform_packet(const CastSetup& s, const RTCRayHit16& rh, int tx, int ty,
+                           unsigned& first) {
+  const bool instanced = s.instanced;
+  first = instanced ? rh.hit.instID[0][0] : rh.hit.geomID[0];
+  bool uniform = ty * kTile + kTile <= s.height && tx * kTile + kTile <= s.width &&
+                 rh.hit.geomID[0] != RTC_INVALID_GEOMETRY_ID && s.shade[first].face_normals &&
+                 !s.shade[first].texture;
+  for (int k = 1; k < 16 && uniform; ++k)
+    uniform = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID &&
+              (instanced ? rh.hit.instID[0][k] : rh.hit.geomID[k]) == first;
+  return uniform;
+}
+
+/// Step 3a: a uniform packet's tile, shaded as arrays, into the frame (four short runs of each
+/// array, which stay in cache while the strip is traced).
+inline void write_uniform_tile(const CastSetup& s, const Shade& sh, const UniformTile& tile,
+                               const FrameArrays& f, int tx, int ty) {
+  const int W = s.width;
+  // Locals: the byte stores below could otherwise alias them and force reloads.
+  float* const depth = f.depth;
+  float* const gt_depth = f.gt_depth;
+  Eigen::Vector3f* const points = f.points;
+  Eigen::Vector3f* const normals = f.normals;
+  std::uint16_t* const class_id = f.class_id;
+  std::uint16_t* const instance_id = f.instance_id;
+  Rgb8* const rgb = f.rgb;
+  std::uint8_t* const motion_mask = f.motion;
+  const std::uint16_t* const was_id = s.previous_id;
+  const std::uint8_t* const moved_from = s.away;
+  const std::uint16_t tile_class = sh.class_id;
+  const std::uint16_t tile_instance = sh.instance_id;
+  const Rgb8 tile_rgb = sh.color;
+  const std::uint8_t tile_motion = sh.motion;
+  for (int r = 0; r < kTile; ++r) {
+    const std::size_t row = std::size_t(ty * kTile + r) * W + std::size_t(tx * kTile);
+    for (int c = 0; c < kTile; ++c) {
+      const int k = r * kTile + c;
+      const std::size_t i = row + std::size_t(c);
+      gt_depth[i] = depth[i] = tile.depth[k];
+      points[i] = Eigen::Vector3f(tile.px[k], tile.py[k], tile.pz[k]);
+      normals[i] = Eigen::Vector3f(tile.nx[k], tile.ny[k], tile.nz[k]);
+      class_id[i] = tile_class;
+      instance_id[i] = tile_instance;
+      rgb[i] = tile_rgb;
+      motion_mask[i] = tile_motion | (was_id ? moved_from[was_id[i]] : 0);
+    }
+  }
+}
+
+/// Step 3b: any other packet, shaded pixel by pixel: misses, out-of-range hits, textured or
+/// smooth surfaces.
+inline void write_pixels(const CastSetup& s, const Packet& p, const FrameArrays& f, int tx,
+                         int ty) {
+  const int W = s.width;
   const bool instanced = s.instanced;
   const float min_range = s.min_range, max_range = s.max_range;
   const Shade* const shade = s.shade;
-  const Eigen::Vector2f* const jitter_px = s.jitter_px;
-  const double fx = s.fx, fy = s.fy;
   const Eigen::Vector3f nan3 = Eigen::Vector3f::Constant(Frame::kInvalid);
-  // Raw pointers: stores through the byte-sized arrays would otherwise make the compiler
-  // reload every vector's data pointer after each store.
-  float* const depth = frame.depth.data();
-  float* const gt_depth = frame.gt_depth.data();
-  Eigen::Vector3f* const points = frame.points.data();
-  Eigen::Vector3f* const normals = frame.normals.data();
-  std::uint16_t* const class_id = frame.class_id.data();
-  std::uint16_t* const instance_id = frame.instance_id.data();
-  Rgb8* const rgb = frame.rgb.data();
-  std::uint8_t* const motion_mask = frame.motion.data();
+  float* const depth = f.depth;
+  float* const gt_depth = f.gt_depth;
+  Eigen::Vector3f* const points = f.points;
+  Eigen::Vector3f* const normals = f.normals;
+  std::uint16_t* const class_id = f.class_id;
+  std::uint16_t* const instance_id = f.instance_id;
+  Rgb8* const rgb = f.rgb;
+  std::uint8_t* const motion_mask = f.motion;
   const std::uint16_t* const was_id = s.previous_id;
   const std::uint8_t* const moved_from = s.away;
+  const RTCRayHit16& rh = p.rh;
+  for (int k = 0; k < 16; ++k) {
+    if (!p.valid[k]) continue;
+    const int u = tx * kTile + (k & 3), v = ty * kTile + (k >> 2);
+    const std::size_t i = std::size_t(v) * W + u;
+    const std::uint8_t was_here = was_id ? moved_from[was_id[i]] : 0;
+    if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+      gt_depth[i] = depth[i] = Frame::kInvalid;
+      points[i] = normals[i] = nan3;
+      class_id[i] = instance_id[i] = 0;
+      rgb[i] = Rgb8{0, 0, 0};
+      motion_mask[i] = was_here;
+      continue;
+    }
+    const unsigned surface = instanced ? rh.hit.instID[0][k] : rh.hit.geomID[k];
+    const Shade& sh = shade[surface];
+    const unsigned prim = rh.hit.primID[k];
+    class_id[i] = sh.class_id;
+    instance_id[i] = sh.instance_id;
+    rgb[i] = sh.texture ? sh.texture->color_at(prim, rh.hit.u[k], rh.hit.v[k]) : sh.color;
+    motion_mask[i] = sh.motion | was_here;
+    const float t = rh.ray.tfar[k];  // = depth, since the optical ray has z = 1
+    if (t < min_range || t > max_range) {
+      gt_depth[i] = depth[i] = Frame::kInvalid;
+      points[i] = normals[i] = nan3;
+      continue;
+    }
+    const Eigen::Vector3f ray(p.lane_rx[k], p.lane_ry[k], 1.f);
+    Eigen::Vector3f n;
+    if (sh.face_normals) {
+      n = sh.face_to_camera * sh.face_normals[prim];
+    } else {
+      n = sh.ng_to_camera * Eigen::Vector3f(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
+      n *= 1.0f / std::sqrt(n.squaredNorm());
+    }
+    if (n.dot(ray) > 0) n = -n;  // surfaces are two-sided: face the camera
+    gt_depth[i] = depth[i] = t;
+    points[i] = ray * t;
+    normals[i] = n;
+  }
+}
+
+/// The tile kernel: row `ty` of 4x4 tiles, each aimed and traced as one 16-ray packet and
+/// shaded as soon as it returns, straight into the frame. A packet on one flat-shaded surface
+/// is shaded as arrays (UniformTile), any other pixel by pixel.
+void cast_tile_row(const CastSetup& s, Frame& frame, std::size_t ty) {
+  const FrameArrays out = frame_arrays(frame);
+  const int row = int(ty), tiles_x = s.tiles_x;
+  const RTCScene scene = s.scene;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  alignas(64) RTCRayHit16 rh;
-  alignas(64) int valid[16];
-  float lane_rx[16], lane_ry[16];  // each lane's optical ray (x, y, 1)
+  Packet packet;
   UniformTile tile;
   for (int tx = 0; tx < tiles_x; ++tx) {
-    for (int k = 0; k < 16; ++k) {
-      const int u = tx * kTile + (k & 3), v = int(ty) * kTile + (k >> 2);
-      valid[k] = (u < W && v < H) ? -1 : 0;
-      const int uc = std::min(u, W - 1), vc = std::min(v, H - 1);
-      lane_rx[k] = ray_x[uc], lane_ry[k] = ray_y[vc];
-      if (jitter_px) {
-        const Eigen::Vector2f& j = jitter_px[std::size_t(vc) * W + uc];
-        lane_rx[k] += float(j.x() / fx), lane_ry[k] += float(j.y() / fy);
-      }
-    }
-    // d = R * (x, y, 1) as Eigen's fixed-size product sums it; a loop that vectorizes.
-    for (int k = 0; k < 16; ++k) {
-      const float x = lane_rx[k], y = lane_ry[k];
-      rh.ray.org_x[k] = ox, rh.ray.org_y[k] = oy, rh.ray.org_z[k] = oz;
-      rh.ray.dir_x[k] = r00 * x + (r01 * y + r02);
-      rh.ray.dir_y[k] = r10 * x + (r11 * y + r12);
-      rh.ray.dir_z[k] = r20 * x + (r21 * y + r22);
-      rh.ray.tnear[k] = 0.0f;
-      rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
-      rh.ray.time[k] = 0.0f;
-      rh.ray.mask[k] = 0xFFFFFFFFu;
-      rh.ray.id[k] = unsigned(k);
-      rh.ray.flags[k] = 0;
-      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-    }
-    rtcIntersect16(valid, scene, &context, &rh);
-    // Most packets lie on one flat-shaded surface: shade those as arrays.
-    const unsigned first = instanced ? rh.hit.instID[0][0] : rh.hit.geomID[0];
-    bool uniform = int(ty) * kTile + kTile <= H && tx * kTile + kTile <= W &&
-                   rh.hit.geomID[0] != RTC_INVALID_GEOMETRY_ID && shade[first].face_normals &&
-                   !shade[first].texture;
-    for (int k = 1; k < 16 && uniform; ++k)
-      uniform = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID &&
-                (instanced ? rh.hit.instID[0][k] : rh.hit.geomID[k]) == first;
-    if (uniform) {
-      tile.shade(shade[first], rh, lane_rx, lane_ry, min_range, max_range);
-      // Locals: the byte stores below could otherwise alias them and force reloads.
-      const std::uint16_t tile_class = shade[first].class_id;
-      const std::uint16_t tile_instance = shade[first].instance_id;
-      const Rgb8 tile_rgb = shade[first].color;
-      const std::uint8_t tile_motion = shade[first].motion;
-      for (int r = 0; r < kTile; ++r) {
-        const std::size_t row = std::size_t(int(ty) * kTile + r) * W + std::size_t(tx * kTile);
-        for (int c = 0; c < kTile; ++c) {
-          const int k = r * kTile + c;
-          const std::size_t i = row + std::size_t(c);
-          gt_depth[i] = depth[i] = tile.depth[k];
-          points[i] = Eigen::Vector3f(tile.px[k], tile.py[k], tile.pz[k]);
-          normals[i] = Eigen::Vector3f(tile.nx[k], tile.ny[k], tile.nz[k]);
-          class_id[i] = tile_class;
-          instance_id[i] = tile_instance;
-          rgb[i] = tile_rgb;
-          motion_mask[i] = tile_motion | (was_id ? moved_from[was_id[i]] : 0);
-        }
-      }
-      continue;
-    }
-    for (int k = 0; k < 16; ++k) {
-      if (!valid[k]) continue;
-      const int u = tx * kTile + (k & 3), v = int(ty) * kTile + (k >> 2);
-      const std::size_t i = std::size_t(v) * W + u;
-      const std::uint8_t was_here = was_id ? moved_from[was_id[i]] : 0;
-      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
-        gt_depth[i] = depth[i] = Frame::kInvalid;
-        points[i] = normals[i] = nan3;
-        class_id[i] = instance_id[i] = 0;
-        rgb[i] = Rgb8{0, 0, 0};
-        motion_mask[i] = was_here;
-        continue;
-      }
-      const unsigned surface = instanced ? rh.hit.instID[0][k] : rh.hit.geomID[k];
-      const Shade& sh = shade[surface];
-      const unsigned prim = rh.hit.primID[k];
-      class_id[i] = sh.class_id;
-      instance_id[i] = sh.instance_id;
-      rgb[i] = sh.texture ? sh.texture->color_at(prim, rh.hit.u[k], rh.hit.v[k]) : sh.color;
-      motion_mask[i] = sh.motion | was_here;
-      const float t = rh.ray.tfar[k];  // = depth, since the optical ray has z = 1
-      if (t < min_range || t > max_range) {
-        gt_depth[i] = depth[i] = Frame::kInvalid;
-        points[i] = normals[i] = nan3;
-        continue;
-      }
-      const Eigen::Vector3f ray(lane_rx[k], lane_ry[k], 1.f);
-      Eigen::Vector3f n;
-      if (sh.face_normals) {
-        n = sh.face_to_camera * sh.face_normals[prim];
-      } else {
-        n = sh.ng_to_camera * Eigen::Vector3f(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
-        n *= 1.0f / std::sqrt(n.squaredNorm());
-      }
-      if (n.dot(ray) > 0) n = -n;  // surfaces are two-sided: face the camera
-      gt_depth[i] = depth[i] = t;
-      points[i] = ray * t;
-      normals[i] = n;
+    aim_packet(s, tx, row, packet);
+    rtcIntersect16(packet.valid, scene, &context, &packet.rh);
+    unsigned first = 0;
+    if (uniform_packet(s, packet.rh, tx, row, first)) {
+      tile.shade(s.shade[first], packet.rh, packet.lane_rx, packet.lane_ry, s.min_range,
+                 s.max_range);
+      write_uniform_tile(s, s.shade[first], tile, out, tx, row);
+    } else {
+      write_pixels(s, packet, out, tx, row);
     }
   }
 }

@@ -86,6 +86,16 @@ TEST(CliDoc, EverySubcommandsHelpIsInCliMd) {
   }
 }
 
+TEST(CliDoc, SynopsisNamesEverySubcommand) {
+  const std::string doc = cli_md();
+  const std::size_t begin = doc.find("```\n");
+  ASSERT_NE(begin, std::string::npos) << "docs/cli.md has no synopsis block";
+  const std::string synopsis = doc.substr(begin, doc.find("```\n", begin + 4) - begin);
+  for (const auto& name : subcommands_of(help_of("")))
+    EXPECT_NE(synopsis.find("\nkinsim " + name + " "), std::string::npos)
+        << "the synopsis of docs/cli.md (docs/make_cli_md.sh) has no line for kinsim " << name;
+}
+
 TEST(CliDoc, TopLevelHelpIsInCliMd) {
   const std::string doc = cli_md();
   EXPECT_NE(doc.find("```\n" + help_of("") + "\n```\n"), std::string::npos)

@@ -175,11 +175,133 @@ void BlockMatcher::search_ranges(const std::vector<float>& true_disparity, int w
   }
 }
 
+namespace {
+
+/// One tile of the matcher's work: up to kTileRows x kTileColumns pixels whose windows lie in
+/// the image, with what matching them reads. Its scores live in thread-local scratch.
+struct MatchTile {
+  const std::vector<float>& ir;
+  const ReferencePattern& reference;
+  const std::vector<short>& lo;     ///< per pixel, the first shift searched
+  const std::vector<short>& hi;     ///< per pixel, the last (lo > hi: none)
+  const std::vector<float>& mean;   ///< the live image's window means
+  const std::vector<float>& inv_sd; ///< the live image's window inverse deviations
+  int W, h, stride;
+  int u0, v0, tw, th, ew;  ///< first column and row, width, height; ew with the margins
+  int tile_lo = 0, tile_hi = 0, shifts = 0, pixels = 0;
+
+  /// The pixels the stream reads: every stride-th row and column.
+  bool read(int r, int x) const { return (v0 + r) % stride == 0 && (u0 + x) % stride == 0; }
+  std::size_t pixel(int r, int x) const {
+    return std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
+  }
+  /// Read, with a search range and texture to match.
+  bool searched(int r, int x) const {
+    if (!read(r, x)) return false;
+    const std::size_t p = pixel(r, x);
+    return !(lo[p] > hi[p] || inv_sd[p] == 0.f);
+  }
+
+  /// The shifts any pixel of the tile searches; false when none is.
+  bool find_span() {
+    tile_lo = reference.margin + 1, tile_hi = -reference.margin - 1;
+    for (int r = 0; r < th; ++r)
+      for (int x = 0; x < tw; ++x) {
+        if (!searched(r, x)) continue;
+        const std::size_t p = pixel(r, x);
+        tile_lo = std::min(tile_lo, int(lo[p]));
+        tile_hi = std::max(tile_hi, int(hi[p]));
+      }
+    shifts = tile_hi - tile_lo + 1, pixels = tw * th;
+    return tile_lo <= tile_hi;
+  }
+
+  /// Which shifts some pixel's range holds.
+  void mark_wanted(std::vector<char>& wanted) const {
+    wanted.assign(std::size_t(shifts), 0);
+    for (int r = 0; r < th; ++r)
+      for (int x = 0; x < tw; ++x) {
+        if (!searched(r, x)) continue;
+        const std::size_t p = pixel(r, x);
+        for (int d = lo[p]; d <= hi[p]; ++d) wanted[std::size_t(d - tile_lo)] = 1;
+      }
+  }
+
+  /// Step 1: correlation of every pixel's window at shift `d`: products of the live and the
+  /// shifted reference image, summed over the window's rows, then its columns; into row
+  /// d - tile_lo of `score`.
+  void correlate(int d, float inv_n, std::vector<float>& product, std::vector<float>& column,
+                 std::vector<float>& runs, std::vector<float>& sums, float* score) const {
+    const std::size_t S = std::size_t(reference.stride());
+    for (int r = 0; r < th + 2 * h; ++r) {
+      const std::size_t v = std::size_t(v0 - h + r);
+      const float* live = ir.data() + v * std::size_t(W) + std::size_t(u0 - h);
+      const float* ref =
+          reference.image.data() + v * S + std::size_t(u0 - h + d + reference.margin);
+      float* out = product.data() + std::size_t(r) * std::size_t(ew);
+      for (int c = 0; c < ew; ++c) out[c] = live[c] * ref[c];
+    }
+    float* sc = score + std::size_t(d - tile_lo) * std::size_t(pixels);
+    for (int r = 0; r < th; ++r) {
+      // The window's column sums slide down a row: add the row entering, drop the one left.
+      if (r == 0) {
+        std::fill(column.begin(), column.end(), 0.f);
+        for (int k = 0; k <= 2 * h; ++k) {
+          const float* in = product.data() + std::size_t(k) * std::size_t(ew);
+          for (int c = 0; c < ew; ++c) column[std::size_t(c)] += in[c];
+        }
+      } else {
+        const float* enter = product.data() + std::size_t(r + 2 * h) * std::size_t(ew);
+        const float* leave = product.data() + std::size_t(r - 1) * std::size_t(ew);
+        for (int c = 0; c < ew; ++c) column[std::size_t(c)] += enter[c] - leave[c];
+      }
+      if ((v0 + r) % stride != 0) continue;
+      window_sums(column.data(), ew, 2 * h + 1, runs, sums);
+      const std::size_t v = std::size_t(v0 + r);
+      const float* m = mean.data() + v * std::size_t(W) + std::size_t(u0);
+      const float* sd = inv_sd.data() + v * std::size_t(W) + std::size_t(u0);
+      const std::size_t q0 = v * S + std::size_t(u0 + d + reference.margin);
+      const float* ref_mean = reference.window_mean.data() + q0;
+      const float* ref_inv_sd = reference.window_inv_sd.data() + q0;
+      for (int x = 0; x < tw; ++x)
+        sc[r * tw + x] = (sums[std::size_t(x)] * inv_n - m[x] * ref_mean[x]) * sd[x] * ref_inv_sd[x];
+    }
+  }
+
+  /// Step 2: each pixel's best shift, its validity, its sub-pixel refinement, into
+  /// `disparity` (on the 1/steps lattice).
+  void pick(const std::vector<float>& score, const MatcherConfig& config, float steps,
+            std::vector<float>& disparity) const {
+    for (int r = 0; r < th; ++r)
+      for (int x = 0; x < tw; ++x) {
+        if (!searched(r, x)) continue;
+        const std::size_t p = pixel(r, x);
+        const int first = lo[p], last = hi[p];
+        auto at = [&](int d) {
+          return score[std::size_t(d - tile_lo) * std::size_t(pixels) + std::size_t(r * tw + x)];
+        };
+        int best = first;
+        for (int d = first + 1; d <= last; ++d)
+          if (at(d) > at(best)) best = d;
+        const float peak = at(best);
+        // A peak at the end of the search is no peak: the true one may lie beyond.
+        if (best == first || best == last || peak < float(config.min_score)) continue;
+        float second = -2.f;
+        for (int d = first; d <= last; ++d)
+          if (std::abs(d - best) > 1) second = std::max(second, at(d));
+        if (second >= float(config.uniqueness) * peak) continue;
+        const float offset = peak_offset(at(best - 1), peak, at(best + 1));
+        disparity[p] = std::nearbyint((float(best) + offset) * steps) / steps;
+      }
+  }
+};
+
+}  // namespace
+
 void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>& true_disparity,
                          const ReferencePattern& reference, int stride, int threads,
                          std::vector<float>& disparity) const {
   const int W = reference.width, H = reference.height, h = half_window();
-  const std::size_t S = std::size_t(reference.stride());
   disparity.assign(ir.size(), kNaN);
   if (W <= 2 * h || H <= 2 * h) return;
   window_statistics(ir, W, H, threads);
@@ -192,97 +314,20 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
     const int u0 = h + int(t % std::size_t(tiles_x)) * kTileColumns;
     const int v0 = h + int(t / std::size_t(tiles_x)) * kTileRows;
     const int tw = std::min(kTileColumns, W - h - u0), th = std::min(kTileRows, H - h - v0);
-    const int ew = tw + 2 * h;  // the tile with its windows' margins
-    // The pixels the stream reads: every stride-th row and column.
-    auto read = [&](int r, int x) { return (v0 + r) % stride == 0 && (u0 + x) % stride == 0; };
-    // The shifts any pixel of the tile searches.
-    int tile_lo = reference.margin + 1, tile_hi = -reference.margin - 1;
-    for (int r = 0; r < th; ++r)
-      for (int x = 0; x < tw; ++x) {
-        if (!read(r, x)) continue;
-        const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
-        if (range_.lo[p] > range_.hi[p] || inv_sd_[p] == 0.f) continue;
-        tile_lo = std::min(tile_lo, int(range_.lo[p]));
-        tile_hi = std::max(tile_hi, int(range_.hi[p]));
-      }
-    if (tile_lo > tile_hi) return;
-    const int shifts = tile_hi - tile_lo + 1, pixels = tw * th;
+    MatchTile tile{ir,     reference, range_.lo, range_.hi, mean_, inv_sd_, W, h,
+                   stride, u0,        v0,        tw,        th,    tw + 2 * h};
+    if (!tile.find_span()) return;
     thread_local std::vector<float> product, column, score, runs, sums;
     thread_local std::vector<char> wanted;
-    product.resize(std::size_t(th + 2 * h) * std::size_t(ew));
-    column.resize(std::size_t(ew));
+    product.resize(std::size_t(th + 2 * h) * std::size_t(tile.ew));
+    column.resize(std::size_t(tile.ew));
     // Every score a pixel reads is written below (its whole search range is wanted).
-    score.resize(std::size_t(shifts) * std::size_t(pixels));
-    wanted.assign(std::size_t(shifts), 0);
-    for (int r = 0; r < th; ++r)
-      for (int x = 0; x < tw; ++x) {
-        if (!read(r, x)) continue;
-        const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
-        if (range_.lo[p] > range_.hi[p] || inv_sd_[p] == 0.f) continue;
-        for (int d = range_.lo[p]; d <= range_.hi[p]; ++d) wanted[std::size_t(d - tile_lo)] = 1;
-      }
-    // 1. Correlation of every pixel's window at every wanted shift: products of the live and
-    // the shifted reference image, summed over the window's rows, then its columns.
-    for (int d = tile_lo; d <= tile_hi; ++d) {
-      if (!wanted[std::size_t(d - tile_lo)]) continue;
-      for (int r = 0; r < th + 2 * h; ++r) {
-        const std::size_t v = std::size_t(v0 - h + r);
-        const float* live = ir.data() + v * std::size_t(W) + std::size_t(u0 - h);
-        const float* ref =
-            reference.image.data() + v * S + std::size_t(u0 - h + d + reference.margin);
-        float* out = product.data() + std::size_t(r) * std::size_t(ew);
-        for (int c = 0; c < ew; ++c) out[c] = live[c] * ref[c];
-      }
-      float* sc = score.data() + std::size_t(d - tile_lo) * std::size_t(pixels);
-      for (int r = 0; r < th; ++r) {
-        // The window's column sums slide down a row: add the row entering, drop the one left.
-        if (r == 0) {
-          std::fill(column.begin(), column.end(), 0.f);
-          for (int k = 0; k <= 2 * h; ++k) {
-            const float* in = product.data() + std::size_t(k) * std::size_t(ew);
-            for (int c = 0; c < ew; ++c) column[std::size_t(c)] += in[c];
-          }
-        } else {
-          const float* enter = product.data() + std::size_t(r + 2 * h) * std::size_t(ew);
-          const float* leave = product.data() + std::size_t(r - 1) * std::size_t(ew);
-          for (int c = 0; c < ew; ++c) column[std::size_t(c)] += enter[c] - leave[c];
-        }
-        if ((v0 + r) % stride != 0) continue;
-        window_sums(column.data(), ew, 2 * h + 1, runs, sums);
-        const std::size_t v = std::size_t(v0 + r);
-        const float* mean = mean_.data() + v * std::size_t(W) + std::size_t(u0);
-        const float* inv_sd = inv_sd_.data() + v * std::size_t(W) + std::size_t(u0);
-        const std::size_t q0 = v * S + std::size_t(u0 + d + reference.margin);
-        const float* ref_mean = reference.window_mean.data() + q0;
-        const float* ref_inv_sd = reference.window_inv_sd.data() + q0;
-        for (int x = 0; x < tw; ++x)
-          sc[r * tw + x] =
-              (sums[std::size_t(x)] * inv_n - mean[x] * ref_mean[x]) * inv_sd[x] * ref_inv_sd[x];
-      }
-    }
-    // 2. Each pixel's best shift, its validity, its sub-pixel refinement.
-    for (int r = 0; r < th; ++r)
-      for (int x = 0; x < tw; ++x) {
-        if (!read(r, x)) continue;
-        const std::size_t p = std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
-        const int lo = range_.lo[p], hi = range_.hi[p];
-        if (lo > hi || inv_sd_[p] == 0.f) continue;
-        auto at = [&](int d) {
-          return score[std::size_t(d - tile_lo) * std::size_t(pixels) + std::size_t(r * tw + x)];
-        };
-        int best = lo;
-        for (int d = lo + 1; d <= hi; ++d)
-          if (at(d) > at(best)) best = d;
-        const float peak = at(best);
-        // A peak at the end of the search is no peak: the true one may lie beyond.
-        if (best == lo || best == hi || peak < float(config_.min_score)) continue;
-        float second = -2.f;
-        for (int d = lo; d <= hi; ++d)
-          if (std::abs(d - best) > 1) second = std::max(second, at(d));
-        if (second >= float(config_.uniqueness) * peak) continue;
-        const float offset = peak_offset(at(best - 1), peak, at(best + 1));
-        disparity[p] = std::nearbyint((float(best) + offset) * steps) / steps;
-      }
+    score.resize(std::size_t(tile.shifts) * std::size_t(tile.pixels));
+    tile.mark_wanted(wanted);
+    for (int d = tile.tile_lo; d <= tile.tile_hi; ++d)
+      if (wanted[std::size_t(d - tile.tile_lo)])
+        tile.correlate(d, inv_n, product, column, runs, sums, score.data());
+    tile.pick(score, config_, steps, disparity);
   });
 }
 
