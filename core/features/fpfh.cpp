@@ -141,8 +141,7 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
       [&](std::size_t k, const detail::Neighbourhood& nb, std::vector<int>& nb_rows) {
         nb_rows.resize(nb.size());
         for (std::size_t j = 0; j < nb.size(); ++j) nb_rows[j] = row[nb.index[j]];
-        weight_spfh(spfh.data(), nb_rows.data(), nb.sqr_distance.data(), nb.size(),
-                    out[k].data());
+        weight_spfh(spfh.data(), nb_rows.data(), nb.sqr_distance.data(), nb.size(), out[k].data());
       });
   return out;
 }

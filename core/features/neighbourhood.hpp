@@ -60,8 +60,8 @@ class NeighbourhoodFinder {
 /// has no neighbour gets NaN. `Scratch` is default-constructed once per chunk.
 template <class Scratch, class Signature, class Describe>
 void describe_queries(const DescriptorInput& in, const NeighbourhoodFinder& finder,
-                      const std::vector<int>& indices, float radius, int threads,
-                      std::size_t grain, std::vector<Signature>& out, Describe describe) {
+                      const std::vector<int>& indices, float radius, int threads, std::size_t grain,
+                      std::vector<Signature>& out, Describe describe) {
   parallel_for_chunks(indices.size(), threads, grain, [&](std::size_t b, std::size_t e) {
     Neighbourhood nb;
     Scratch scratch;

@@ -77,9 +77,9 @@ bool exact_pair_bins(const Eigen::Vector3f& p1, const Eigen::Vector3f& n1,
 /// and listed in `special`; then the special pairs are settled (settle_special_codes, then the
 /// exact path) and each that has a feature is counted again, into table 0, by its code.
 template <class Add>
-void count_pair_codes(PairHistogram histogram, const PairSource& source,
-                      const PairTargets& targets, std::size_t count, std::int32_t* codes,
-                      std::uint32_t* special, std::int32_t special_slot, Add add) {
+void count_pair_codes(PairHistogram histogram, const PairSource& source, const PairTargets& targets,
+                      std::size_t count, std::int32_t* codes, std::uint32_t* special,
+                      std::int32_t special_slot, Add add) {
   std::size_t m = 0;
   for (std::size_t j = 0; j < count; ++j) {
     const std::int32_t c = codes[j];

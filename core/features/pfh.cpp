@@ -69,12 +69,11 @@ std::vector<PfhSignature> compute_pfh(const DescriptorInput& in, const std::vect
     std::vector<std::int32_t> codes;
     std::vector<std::uint32_t> special;
   };
-  detail::describe_queries<Scratch>(
-      in, finder, indices, radius, threads, 1, out,
-      [&](std::size_t k, detail::Neighbourhood& nb, Scratch& s) {
-        finder.gather_geometry(nb);
-        point_pfh(nb, s.codes, s.special, out[k]);
-      });
+  detail::describe_queries<Scratch>(in, finder, indices, radius, threads, 1, out,
+                                    [&](std::size_t k, detail::Neighbourhood& nb, Scratch& s) {
+                                      finder.gather_geometry(nb);
+                                      point_pfh(nb, s.codes, s.special, out[k]);
+                                    });
   return out;
 }
 

@@ -71,13 +71,13 @@ ShapeSpec torus(double major_radius, double minor_radius) {
 
 /// The default scene's room without its ball: floor, wall, a box and a cylinder.
 std::vector<ObjectSpec> room_objects() {
-  return {object("floor", plane(8, 8), {150, 140, 120}, Keyframe{}, 10),
-          object("wall", plane(3, 6), {210, 210, 200}, key(0, {3, 0, 1.5}, rotation_deg(0, 90, 0)),
-                 14),
-          object("box", box(0.4, 0.4, 0.4), {60, 120, 200},
-                 key(0, {2.2, 0.6, 0.2}, rotation_deg(0, 0, 30)), 19),
-          object("static-cylinder", round(ShapeSpec::Type::kCylinder, 0.15, 0.6), {90, 170, 80},
-                 key(0, {2.0, -0.7, 0.3}), 24)};
+  return {
+      object("floor", plane(8, 8), {150, 140, 120}, Keyframe{}, 10),
+      object("wall", plane(3, 6), {210, 210, 200}, key(0, {3, 0, 1.5}, rotation_deg(0, 90, 0)), 14),
+      object("box", box(0.4, 0.4, 0.4), {60, 120, 200},
+             key(0, {2.2, 0.6, 0.2}, rotation_deg(0, 0, 30)), 19),
+      object("static-cylinder", round(ShapeSpec::Type::kCylinder, 0.15, 0.6), {90, 170, 80},
+             key(0, {2.0, -0.7, 0.3}), 24)};
 }
 
 /// The moving shape: from y = -0.5 to 0.5 m in front of the wall over the first second.

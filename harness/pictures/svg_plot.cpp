@@ -89,7 +89,8 @@ std::vector<std::pair<double, double>> y_ticks(const PlotArea& a) {
   if (a.log_y) {
     for (double d = a.y0; d < a.y1 + 0.5; ++d)
       for (const double m : {1.0, 2.0, 5.0})
-        if (d + std::log10(m) <= a.y1 + 1e-9) ticks.push_back({d + std::log10(m), m * std::pow(10, d)});
+        if (d + std::log10(m) <= a.y1 + 1e-9)
+          ticks.push_back({d + std::log10(m), m * std::pow(10, d)});
   } else {
     const double ys = tick_step(a.y0, a.y1, 6);
     for (double t = std::ceil(a.y0 / ys) * ys; t <= a.y1 + 1e-9 * ys; t += ys)
@@ -125,9 +126,9 @@ void write_markers(std::ostream& o, const Plot& plot, const PlotArea& a) {
   for (std::size_t k = 0; k < markers.size(); ++k)
     o << "<line x1=\"" << a.X(markers[k].first) << "\" y1=\"" << a.top << "\" x2=\""
       << a.X(markers[k].first) << "\" y2=\"" << a.top + a.ph
-      << "\" stroke=\"#d62728\" stroke-dasharray=\"4 3\"/><text x=\""
-      << a.X(markers[k].first) + 3 << "\" y=\"" << a.top + 12 + 13 * k
-      << "\" fill=\"#d62728\" font-size=\"10\">" << xml_escape(markers[k].second) << "</text>\n";
+      << "\" stroke=\"#d62728\" stroke-dasharray=\"4 3\"/><text x=\"" << a.X(markers[k].first) + 3
+      << "\" y=\"" << a.top + 12 + 13 * k << "\" fill=\"#d62728\" font-size=\"10\">"
+      << xml_escape(markers[k].second) << "</text>\n";
 }
 
 /// One series (a polyline or markers) and its legend entry, the `legend`-th.
@@ -154,7 +155,8 @@ void write_series(std::ostream& o, const PlotSeries& s, const PlotArea& a, int l
   else
     o << "<circle cx=\"" << lx + 11 << "\" cy=\"" << ly << "\" r=\"4\" fill=\"" << s.color
       << "\"/>\n";
-  o << "<text x=\"" << lx + 28 << "\" y=\"" << ly + 4 << "\">" << xml_escape(s.label) << "</text>\n";
+  o << "<text x=\"" << lx + 28 << "\" y=\"" << ly + 4 << "\">" << xml_escape(s.label)
+    << "</text>\n";
 }
 
 }  // namespace

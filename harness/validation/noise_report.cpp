@@ -10,12 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.hpp"
 #include "common/numbers.hpp"
 #include "common/stopwatch.hpp"
 #include "harness/pictures/svg_plot.hpp"
 #include "harness/usage.hpp"
 #include "harness/validation/noise_validation.hpp"
-#include "common/atomic_file.hpp"
 #include "render/io/png_io.hpp"
 #include "render/io/preview.hpp"
 #include "render/noise/noise_config_json.hpp"

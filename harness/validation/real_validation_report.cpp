@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/numbers.hpp"
 #include "common/atomic_file.hpp"
+#include "common/numbers.hpp"
 #include "harness/pictures/svg_plot.hpp"
 
 namespace kinsim::harness {

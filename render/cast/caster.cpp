@@ -306,8 +306,9 @@ struct CastSetup {
   double fx = 0, fy = 0;
 };
 
-/// The frame's arrays as raw pointers: stores through the byte-sized arrays would otherwise
-/// make the compiler reload every vector's data pointer after each store.
+/// The frame's arrays as raw pointers, passed by value into the inlined steps: stores through
+/// the byte-sized arrays would otherwise make the compiler reload every vector's data pointer
+/// (or a field of a shared struct) after each store.
 struct FrameArrays {
   float* depth;
   float* gt_depth;
@@ -320,9 +321,9 @@ struct FrameArrays {
 };
 
 FrameArrays frame_arrays(Frame& frame) {
-  return {frame.depth.data(),    frame.gt_depth.data(),    frame.points.data(),
-          frame.normals.data(),  frame.class_id.data(),    frame.instance_id.data(),
-          frame.rgb.data(),      frame.motion.data()};
+  return {frame.depth.data(),   frame.gt_depth.data(), frame.points.data(),
+          frame.normals.data(), frame.class_id.data(), frame.instance_id.data(),
+          frame.rgb.data(),     frame.motion.data()};
 }
 
 /// One 4x4 tile's 16-ray packet, and each lane's optical ray (x, y, 1).
@@ -395,17 +396,8 @@ inline bool uniform_packet(const CastSetup& s, const RTCRayHit16& rh, int tx, in
 /// Step 3a: a uniform packet's tile, shaded as arrays, into the frame (four short runs of each
 /// array, which stay in cache while the strip is traced).
 inline void write_uniform_tile(const CastSetup& s, const Shade& sh, const UniformTile& tile,
-                               const FrameArrays& f, int tx, int ty) {
+                               const FrameArrays f, int tx, int ty) {
   const int W = s.width;
-  // Locals: the byte stores below could otherwise alias them and force reloads.
-  float* const depth = f.depth;
-  float* const gt_depth = f.gt_depth;
-  Eigen::Vector3f* const points = f.points;
-  Eigen::Vector3f* const normals = f.normals;
-  std::uint16_t* const class_id = f.class_id;
-  std::uint16_t* const instance_id = f.instance_id;
-  Rgb8* const rgb = f.rgb;
-  std::uint8_t* const motion_mask = f.motion;
   const std::uint16_t* const was_id = s.previous_id;
   const std::uint8_t* const moved_from = s.away;
   const std::uint16_t tile_class = sh.class_id;
@@ -417,34 +409,25 @@ inline void write_uniform_tile(const CastSetup& s, const Shade& sh, const Unifor
     for (int c = 0; c < kTile; ++c) {
       const int k = r * kTile + c;
       const std::size_t i = row + std::size_t(c);
-      gt_depth[i] = depth[i] = tile.depth[k];
-      points[i] = Eigen::Vector3f(tile.px[k], tile.py[k], tile.pz[k]);
-      normals[i] = Eigen::Vector3f(tile.nx[k], tile.ny[k], tile.nz[k]);
-      class_id[i] = tile_class;
-      instance_id[i] = tile_instance;
-      rgb[i] = tile_rgb;
-      motion_mask[i] = tile_motion | (was_id ? moved_from[was_id[i]] : 0);
+      f.gt_depth[i] = f.depth[i] = tile.depth[k];
+      f.points[i] = Eigen::Vector3f(tile.px[k], tile.py[k], tile.pz[k]);
+      f.normals[i] = Eigen::Vector3f(tile.nx[k], tile.ny[k], tile.nz[k]);
+      f.class_id[i] = tile_class;
+      f.instance_id[i] = tile_instance;
+      f.rgb[i] = tile_rgb;
+      f.motion[i] = tile_motion | (was_id ? moved_from[was_id[i]] : 0);
     }
   }
 }
 
 /// Step 3b: any other packet, shaded pixel by pixel: misses, out-of-range hits, textured or
 /// smooth surfaces.
-inline void write_pixels(const CastSetup& s, const Packet& p, const FrameArrays& f, int tx,
-                         int ty) {
+inline void write_pixels(const CastSetup& s, const Packet& p, const FrameArrays f, int tx, int ty) {
   const int W = s.width;
   const bool instanced = s.instanced;
   const float min_range = s.min_range, max_range = s.max_range;
   const Shade* const shade = s.shade;
   const Eigen::Vector3f nan3 = Eigen::Vector3f::Constant(Frame::kInvalid);
-  float* const depth = f.depth;
-  float* const gt_depth = f.gt_depth;
-  Eigen::Vector3f* const points = f.points;
-  Eigen::Vector3f* const normals = f.normals;
-  std::uint16_t* const class_id = f.class_id;
-  std::uint16_t* const instance_id = f.instance_id;
-  Rgb8* const rgb = f.rgb;
-  std::uint8_t* const motion_mask = f.motion;
   const std::uint16_t* const was_id = s.previous_id;
   const std::uint8_t* const moved_from = s.away;
   const RTCRayHit16& rh = p.rh;
@@ -454,24 +437,24 @@ inline void write_pixels(const CastSetup& s, const Packet& p, const FrameArrays&
     const std::size_t i = std::size_t(v) * W + u;
     const std::uint8_t was_here = was_id ? moved_from[was_id[i]] : 0;
     if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
-      gt_depth[i] = depth[i] = Frame::kInvalid;
-      points[i] = normals[i] = nan3;
-      class_id[i] = instance_id[i] = 0;
-      rgb[i] = Rgb8{0, 0, 0};
-      motion_mask[i] = was_here;
+      f.gt_depth[i] = f.depth[i] = Frame::kInvalid;
+      f.points[i] = f.normals[i] = nan3;
+      f.class_id[i] = f.instance_id[i] = 0;
+      f.rgb[i] = Rgb8{0, 0, 0};
+      f.motion[i] = was_here;
       continue;
     }
     const unsigned surface = instanced ? rh.hit.instID[0][k] : rh.hit.geomID[k];
     const Shade& sh = shade[surface];
     const unsigned prim = rh.hit.primID[k];
-    class_id[i] = sh.class_id;
-    instance_id[i] = sh.instance_id;
-    rgb[i] = sh.texture ? sh.texture->color_at(prim, rh.hit.u[k], rh.hit.v[k]) : sh.color;
-    motion_mask[i] = sh.motion | was_here;
+    f.class_id[i] = sh.class_id;
+    f.instance_id[i] = sh.instance_id;
+    f.rgb[i] = sh.texture ? sh.texture->color_at(prim, rh.hit.u[k], rh.hit.v[k]) : sh.color;
+    f.motion[i] = sh.motion | was_here;
     const float t = rh.ray.tfar[k];  // = depth, since the optical ray has z = 1
     if (t < min_range || t > max_range) {
-      gt_depth[i] = depth[i] = Frame::kInvalid;
-      points[i] = normals[i] = nan3;
+      f.gt_depth[i] = f.depth[i] = Frame::kInvalid;
+      f.points[i] = f.normals[i] = nan3;
       continue;
     }
     const Eigen::Vector3f ray(p.lane_rx[k], p.lane_ry[k], 1.f);
@@ -483,9 +466,9 @@ inline void write_pixels(const CastSetup& s, const Packet& p, const FrameArrays&
       n *= 1.0f / std::sqrt(n.squaredNorm());
     }
     if (n.dot(ray) > 0) n = -n;  // surfaces are two-sided: face the camera
-    gt_depth[i] = depth[i] = t;
-    points[i] = ray * t;
-    normals[i] = n;
+    f.gt_depth[i] = f.depth[i] = t;
+    f.points[i] = ray * t;
+    f.normals[i] = n;
   }
 }
 

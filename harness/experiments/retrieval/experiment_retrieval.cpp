@@ -127,10 +127,10 @@ RetrievalChoice choose_settings(const ExperimentOptions& options, const Retrieva
                                 const std::vector<recognition::RetrievalOptions>& candidates) {
   RetrievalChoice choice;
   for (std::size_t d = 0; d < descriptors.size(); ++d) {
-    std::vector<DatasetView> db_views = rendered_views(
-        options, "database",
-        spec_yaml(p.per_class, p.database_az, ViewSet::kDatabase, options.seed),
-        descriptors[d].second);
+    std::vector<DatasetView> db_views =
+        rendered_views(options, "database",
+                       spec_yaml(p.per_class, p.database_az, ViewSet::kDatabase, options.seed),
+                       descriptors[d].second);
     std::vector<DatasetView> val_views = rendered_views(
         options, "validation",
         spec_yaml(p.per_class, p.validation_az, ViewSet::kValidation, options.seed + 2),

@@ -39,7 +39,8 @@ double RetrievalCounts::class_top(std::size_t k) const {
 
 nlohmann::json RetrievalCounts::top3_by_class() const {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [c, ht] : by_class) j[c] = ht.second ? double(ht.first) / double(ht.second) : 0.0;
+  for (const auto& [c, ht] : by_class)
+    j[c] = ht.second ? double(ht.first) / double(ht.second) : 0.0;
   return j;
 }
 

@@ -61,19 +61,20 @@ nlohmann::json diagnosis_json(const MissDiagnosis& d) {
 
 nlohmann::json protocol_json(const RetrievalOutcome& o) {
   const RetrievalProtocol& p = o.protocol;
-  return {{"instances",
-           std::to_string(p.per_class) + " per class (chair, table, bookshelf), seeds 0.."},
-          {"database_azimuths_deg", p.database_az},
-          {"validation_azimuths_deg", p.validation_az},
-          {"query_azimuths_deg", p.query_az},
-          {"distances", {1.0, 2.0, 3.5}},
-          {"database_noise", "none"},
-          {"validation_noise", "kinect, spec seed + 2; each view's azimuth left out of the database"},
-          {"query_noise", "kinect, spec seed + 1"},
-          {"descriptor", o.descriptor},
-          {"search", "FLANN KDTreeSingleIndex, chi-square, unlimited checks (exact)"},
-          {"retrieval", options_text(o.chosen)},
-          {"specs", {"database.yaml", "validation.yaml", "queries.yaml"}}};
+  return {
+      {"instances",
+       std::to_string(p.per_class) + " per class (chair, table, bookshelf), seeds 0.."},
+      {"database_azimuths_deg", p.database_az},
+      {"validation_azimuths_deg", p.validation_az},
+      {"query_azimuths_deg", p.query_az},
+      {"distances", {1.0, 2.0, 3.5}},
+      {"database_noise", "none"},
+      {"validation_noise", "kinect, spec seed + 2; each view's azimuth left out of the database"},
+      {"query_noise", "kinect, spec seed + 1"},
+      {"descriptor", o.descriptor},
+      {"search", "FLANN KDTreeSingleIndex, chi-square, unlimited checks (exact)"},
+      {"retrieval", options_text(o.chosen)},
+      {"specs", {"database.yaml", "validation.yaml", "queries.yaml"}}};
 }
 
 nlohmann::json details_json(const RetrievalOutcome& o) {
@@ -115,8 +116,8 @@ std::string markdown(const RetrievalOutcome& o, double self_first_share) {
       100 * o.validation_top3, options_text(o.chosen).c_str(), o.descriptor.c_str(),
       100 * self_first_share, o.self.first, o.database_views, o.self.exact,
       100 * counts.instance_top(3), 100 * plain.instance_top(3), 100 * counts.instance_top(1),
-      100 * plain.instance_top(1), 100 * counts.class_top(1), 100 * plain.class_top(1),
-      d.compared, 100 * double(d.twin_wins) / n_cmp, 100 * double(d.neighbour_wins) / n_cmp);
+      100 * plain.instance_top(1), 100 * counts.class_top(1), 100 * plain.class_top(1), d.compared,
+      100 * double(d.twin_wins) / n_cmp, 100 * double(d.neighbour_wins) / n_cmp);
   return buf;
 }
 

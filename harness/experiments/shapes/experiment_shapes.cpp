@@ -64,8 +64,8 @@ void render_samples(const ExperimentOptions& o, const Stopwatch& clock, ShapesRu
   const ShapesProtocol& p = run.protocol;
   run.sample_options.perception = default_online_options(o.threads);
   run.sample_options.threads = o.threads;
-  run.train_instances = covering_shape_instances(p.train_per_class, 1, kTrainPool, p.train_az,
-                                                 p.train_d, o.seed);
+  run.train_instances =
+      covering_shape_instances(p.train_per_class, 1, kTrainPool, p.train_az, p.train_d, o.seed);
   const auto test_instances =
       shape_instances(p.test_per_class, 101, p.test_az, p.test_d, o.seed + 500);
   run.train_all = render_shape_samples(run.train_instances, run.sample_options);
@@ -85,8 +85,7 @@ struct ShapesModels {
   nlohmann::json k_cv = nlohmann::json::object();  ///< k-means' cross-validated accuracy by k
 };
 
-ShapesModels train_classifiers(const ExperimentOptions& o, const Stopwatch& clock,
-                               ShapesRun& run) {
+ShapesModels train_classifiers(const ExperimentOptions& o, const Stopwatch& clock, ShapesRun& run) {
   ShapeTrainingOptions training;
   training.rows_per_class = o.full ? 1200 : 600;
   training.seed = o.seed;
@@ -149,13 +148,12 @@ nlohmann::json details_json(const ShapesRun& run, const ShapesModels& m,
 std::string markdown(const ShapesRun& run, const ShapesModels& m,
                      const recognition::ConfusionMatrix& svm_m,
                      const recognition::ConfusionMatrix& km_m) {
-  std::string md =
-      std::string(
-          "Per-point classes on noisy QVGA views of unseen instances (ground "
-          "truth: harness/shape_truth.hpp).\n\n| class | SVM (") +
-      recognition::point_feature_name(run.sample_options.perception.features.kind) +
-      ") | k-means on PFH (k = " + std::to_string(m.clusters.kmeans().k()) +
-      ") |\n|---|---|---|\n";
+  std::string md = std::string(
+                       "Per-point classes on noisy QVGA views of unseen instances (ground "
+                       "truth: harness/shape_truth.hpp).\n\n| class | SVM (") +
+                   recognition::point_feature_name(run.sample_options.perception.features.kind) +
+                   ") | k-means on PFH (k = " + std::to_string(m.clusters.kmeans().k()) +
+                   ") |\n|---|---|---|\n";
   for (int c = 0; c < int(shape_class_names().size()); ++c)
     md += "| " + shape_class_names()[std::size_t(c)] + " | " +
           fixed(100 * svm_m.class_accuracy(c), 1) + "% | " +

@@ -44,8 +44,8 @@ double set_reject_distances(Training& t, nlohmann::json& per_class) {
 
 std::string table_row(const std::string& name, const Tally& s) {
   return "| " + name + " | " + std::to_string(s.frames) + " | " + std::to_string(s.present) +
-         " | " + fixed(s.rate_a(), 3) + " | " + fixed(s.rate_b(), 3) + " | " +
-         fixed(s.fpf_a(), 3) + " | " + fixed(s.fpf_b(), 3) + " |\n";
+         " | " + fixed(s.rate_a(), 3) + " | " + fixed(s.rate_b(), 3) + " | " + fixed(s.fpf_a(), 3) +
+         " | " + fixed(s.fpf_b(), 3) + " |\n";
 }
 
 /// Every scenario's sequences: their tallies summed into `all`, one JSON record and one

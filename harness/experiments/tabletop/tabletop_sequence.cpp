@@ -47,7 +47,6 @@ std::vector<TableItem> scenario_items(const std::string& scenario, std::uint64_t
   return items;
 }
 
-
 namespace {
 
 /// One frame's clusters as the recognizer saw them.

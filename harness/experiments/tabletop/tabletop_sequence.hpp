@@ -53,7 +53,6 @@ struct Tally {
   double fpf_b() const { return frames ? double(fp_b) / frames : 0; }
 };
 
-
 /// One sequence: the camera sweeps `sweep` rad around the table over `frames` frames. Both
 /// methods are scored on the frames with a full window behind them (from the window's last
 /// frame on), so they answer for the same frames. How a frame is counted (KTH §5.2: method B

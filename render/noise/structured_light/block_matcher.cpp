@@ -182,10 +182,10 @@ namespace {
 struct MatchTile {
   const std::vector<float>& ir;
   const ReferencePattern& reference;
-  const std::vector<short>& lo;     ///< per pixel, the first shift searched
-  const std::vector<short>& hi;     ///< per pixel, the last (lo > hi: none)
-  const std::vector<float>& mean;   ///< the live image's window means
-  const std::vector<float>& inv_sd; ///< the live image's window inverse deviations
+  const std::vector<short>& lo;      ///< per pixel, the first shift searched
+  const std::vector<short>& hi;      ///< per pixel, the last (lo > hi: none)
+  const std::vector<float>& mean;    ///< the live image's window means
+  const std::vector<float>& inv_sd;  ///< the live image's window inverse deviations
   int W, h, stride;
   int u0, v0, tw, th, ew;  ///< first column and row, width, height; ew with the margins
   int tile_lo = 0, tile_hi = 0, shifts = 0, pixels = 0;
@@ -264,7 +264,8 @@ struct MatchTile {
       const float* ref_mean = reference.window_mean.data() + q0;
       const float* ref_inv_sd = reference.window_inv_sd.data() + q0;
       for (int x = 0; x < tw; ++x)
-        sc[r * tw + x] = (sums[std::size_t(x)] * inv_n - m[x] * ref_mean[x]) * sd[x] * ref_inv_sd[x];
+        sc[r * tw + x] =
+            (sums[std::size_t(x)] * inv_n - m[x] * ref_mean[x]) * sd[x] * ref_inv_sd[x];
     }
   }
 
@@ -314,8 +315,8 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
     const int u0 = h + int(t % std::size_t(tiles_x)) * kTileColumns;
     const int v0 = h + int(t / std::size_t(tiles_x)) * kTileRows;
     const int tw = std::min(kTileColumns, W - h - u0), th = std::min(kTileRows, H - h - v0);
-    MatchTile tile{ir,     reference, range_.lo, range_.hi, mean_, inv_sd_, W, h,
-                   stride, u0,        v0,        tw,        th,    tw + 2 * h};
+    MatchTile tile{ir, reference, range_.lo, range_.hi, mean_, inv_sd_, W,
+                   h,  stride,    u0,        v0,        tw,    th,      tw + 2 * h};
     if (!tile.find_span()) return;
     thread_local std::vector<float> product, column, score, runs, sums;
     thread_local std::vector<char> wanted;
