@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <string>
 
 #include "apps/kinsim/commands.hpp"
@@ -38,6 +39,10 @@ int main(int argc, char** argv) {
     for (char& c : what) c = c == '\n' ? ' ' : c;
     std::fprintf(stderr, "kinsim: %s (see --help)\n", what.c_str());
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Readers check what they allocate against their input; this is an extreme valid one.
+    std::fprintf(stderr, "kinsim: out of memory (the input is too large for this machine)\n");
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "kinsim: %s\n", e.what());
     return 1;

@@ -135,6 +135,11 @@ class SceneParser {
     };
     set_int("width", s.width);
     set_int("height", s.height);
+    // A frame holds some 60 bytes a pixel; beyond 4K it no longer fits a workstation's memory.
+    constexpr long long kMaxPixels = 3840LL * 2160;
+    if (static_cast<long long>(s.width) * s.height > kMaxPixels) {
+      in_.fail(node, "sensor: width x height must be at most 8294400 pixels (3840 x 2160)");
+    }
     s.cx = (s.width - 1) / 2.0;  // principal point at the centre unless given
     s.cy = (s.height - 1) / 2.0;
     set("fx", s.fx);

@@ -136,6 +136,8 @@ TEST(SceneLoader, BadValuesNameTheirLine) {
       {"seed: -1\n", "test.yaml:1: seed must be >= 0"},
       {"sensor: kinect-v2\n", "test.yaml:1: unknown sensor 'kinect-v2'"},
       {"sensor: {width: 0}\n", "test.yaml:1: sensor.width must be in 1..16384"},
+      {"sensor: {width: 16384, height: 16384}\n",
+       "test.yaml:1: sensor: width x height must be at most 8294400 pixels (3840 x 2160)"},
       {"sensor: {fx: -5}\n", "test.yaml:1: sensor: focal lengths must be positive"},
       {"noise: heavy\n", "test.yaml:1: unknown noise model 'heavy'"},
       {"\nobjects:\n  - {name: b, shape: {type: sphere, radius: -0.1}}\n",
