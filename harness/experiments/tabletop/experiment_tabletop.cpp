@@ -137,7 +137,10 @@ nlohmann::json details_json(const TabletopProtocol& p, const Training& t, double
 /// Per true class, medians over the test clusters of known objects: what the errors come from.
 nlohmann::json cluster_stats(const Tally& all, const Training& t) {
   nlohmann::json out = nlohmann::json::object();
-  for (auto& [c, v] : all.clusters) {
+  for (const auto& entry : all.clusters) {
+    // Named references, not a structured binding: C++17 lambdas cannot capture those.
+    const auto& c = entry.first;
+    const auto& v = entry.second;
     const auto median = [&](auto field) {
       std::vector<double> x;
       for (const ClusterStat& st : v) x.push_back(double(field(st)));
