@@ -175,6 +175,9 @@ void lay_out(const std::string& path, PcdHeader& h) {
   if (at.x < 0 || at.y < 0 || at.z < 0) fail(path, "fields x y z are required");
 }
 
+/// A label field's value; one no uint32 holds (NaN in a float field, a negative integer) is 0.
+std::uint32_t label_of(double v) { return v >= 0.0 && v <= 4294967295.0 ? std::uint32_t(v) : 0u; }
+
 /// Every encoding reduces to "element e of field f of point i" as a value or as bits.
 template <class Value, class Bits>
 void fill(PcdCloud& cloud, const Layout& at, std::size_t n, Value&& value, Bits&& bits) {
@@ -187,7 +190,7 @@ void fill(PcdCloud& cloud, const Layout& at, std::size_t n, Value&& value, Bits&
       cloud.normals[i] =
           Eigen::Vector3f(float(value(i, at.nx)), float(value(i, at.ny)), float(value(i, at.nz)));
     if (at.curvature >= 0) cloud.curvature[i] = float(value(i, at.curvature));
-    if (at.label >= 0) cloud.labels[i] = std::uint32_t(value(i, at.label));
+    if (at.label >= 0) cloud.labels[i] = label_of(value(i, at.label));
   }
 }
 

@@ -129,19 +129,50 @@ inline void check_tree(const YAML::Node& node, const std::string& file, int dept
 
 }  // namespace yaml_detail
 
+/// The line of a second document's start, or 0. Found in the text: yaml-cpp's LoadAll loops for
+/// ever on some malformed input (a leading ','), so documents are not counted by loading them.
+/// A line starting "---" after content, or content after a "..." line, starts another document;
+/// at column 0 neither can be part of a block scalar, whose lines are indented.
+inline int second_document_line(const std::string& yaml) {
+  bool content = false, ended = false;
+  int line_no = 0;
+  std::size_t pos = 0;
+  while (pos < yaml.size()) {
+    const std::size_t end = std::min(yaml.find('\n', pos), yaml.size());
+    const std::string line = yaml.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    const bool marker = line.rfind("---", 0) == 0 &&
+                        (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    const bool blank = first == std::string::npos || line[first] == '#';
+    if (marker) {
+      if (content || ended) return line_no;
+      content = line.find_first_not_of(" \t\r", 3) != std::string::npos &&
+                line[line.find_first_not_of(" \t\r", 3)] != '#';
+    } else if (line.rfind("...", 0) == 0 && line.find_first_not_of(" \t\r", 3) == std::string::npos) {
+      ended = true;
+    } else if (!blank && line[0] != '%') {
+      if (ended) return line_no;
+      content = true;
+    }
+  }
+  return 0;
+}
+
 /// Parses one YAML document with `parse(root)`; a malformed document, a second document, a
 /// duplicate key or a yaml-cpp error during parsing becomes a SceneError
 /// "<display_name>:<line>: <cause>".
 template <typename Parse>
 auto parse_yaml_document(const std::string& yaml, const std::string& display_name, Parse&& parse) {
+  if (const int line = second_document_line(yaml)) {
+    YAML::Mark mark;
+    mark.line = line - 1;
+    yaml_detail::fail_at(display_name, mark, "a second YAML document ('---'); a file holds one");
+  }
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml);
-    if (documents.size() > 1) {
-      yaml_detail::fail_at(display_name, documents[1].Mark(),
-                           "a second YAML document ('---'); a file holds one");
-    }
-    if (!documents.empty()) root = documents[0];
+    root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     yaml_detail::fail_at(display_name, e.mark, "malformed YAML: " + e.msg);
   }

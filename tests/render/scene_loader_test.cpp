@@ -159,7 +159,7 @@ TEST(SceneLoader, BadValuesNameTheirLine) {
       {"seed: 1\nseed: 2\n", "test.yaml:2: key 'seed' given twice"},
       {"objects:\n  - {name: b, name: c, shape: {type: sphere, radius: 1}}\n",
        "test.yaml:2: key 'name' given twice"},
-      {"seed: 1\n---\nseed: 2\n", "test.yaml:3: a second YAML document ('---'); a file holds one"},
+      {"seed: 1\n---\nseed: 2\n", "test.yaml:2: a second YAML document ('---'); a file holds one"},
       {"? [a, b]\n: 1\n", "test.yaml:1: a key must be a plain name"},
       {"objects:\n  - {name: b, shape: {type: sphere, radius: 1}, color: [0, 0, 300]}\n",
        "test.yaml:2: object 'b'.color must be three values in 0..255"},

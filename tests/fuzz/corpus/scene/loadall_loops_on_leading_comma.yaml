@@ -1,0 +1,1 @@
+,만만만만퇭ription: b만� movi
