@@ -139,7 +139,11 @@ VfhRecognizer VfhRecognizer::deserialize(const std::string& bytes) {
   if (svm.labels().size() != db.classes().size())
     throw std::runtime_error("model: the SVM knows " + std::to_string(svm.labels().size()) +
                              " classes, the views " + std::to_string(db.classes().size()));
-  return VfhRecognizer(std::move(db), descriptor, std::move(svm));
+  try {
+    return VfhRecognizer(std::move(db), descriptor, std::move(svm));
+  } catch (const std::invalid_argument& e) {  // no views, or a negative or NaN feature
+    throw std::runtime_error(std::string("model: ") + e.what());
+  }
 }
 
 }  // namespace kinsim::recognition
