@@ -60,6 +60,7 @@ add_subdirectory(core)
 add_subdirectory(recognition)
 add_subdirectory(harness)
 add_subdirectory(apps)
+add_subdirectory(python)
 
 if(KINSIM_BUILD_TESTS)
   enable_testing()
