@@ -3,7 +3,8 @@
 #   ./build.sh build   install missing Debian packages, configure Release, build into build/
 #   ./build.sh test    build, then run every test with ctest
 #   ./build.sh demo    build, then render (and analyse) the default scene into out/demo/
-#   ./build.sh install [PREFIX]   build, then install the libraries, CMake package and kinsim
+#   ./build.sh install [PREFIX]   build, then install the libraries, CMake package, kinsim and
+#                      the Python module (PREFIX/lib/python3.X/dist-packages/kinsim)
 #   ./build.sh sanitize  build with clang, ASan and UBSan into build-sanitize/, run every test
 #   ./build.sh fuzz [SECONDS]    build the libFuzzer targets there, run each SECONDS (default 60)
 set -euo pipefail
@@ -19,6 +20,8 @@ PACKAGES=(
   libosmesa6-dev libflann-dev libsvm-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libpng-dev libjpeg-dev libtbb-dev libgtest-dev libbenchmark-dev assimp-testmodels
   slurm-wlm munge  # the one-node Slurm cluster of the dataset job-array test
+  python3-dev pybind11-dev python3-pybind11 python3-numpy  # the Python module (python/)
+  python3-pytest python3-matplotlib python3-pil  # its tests (tests/python), examples/python
 )
 # The sanitizer and fuzzing builds only.
 SANITIZE_PACKAGES=(clang-14 libfuzzer-14-dev)

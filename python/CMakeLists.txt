@@ -3,6 +3,11 @@
 # PYTHONPATH=build/python python3 -c "import kinsim" works from the build tree. Built only when
 # pybind11 is found; docs/python.md describes the API.
 
+# A sanitized extension cannot be loaded by an interpreter built without the sanitizer runtime.
+if(KINSIM_SANITIZE)
+  message(STATUS "KINSIM_SANITIZE: the Python module kinsim is not built")
+  return()
+endif()
 # Debian's interpreter: its numpy and pytest are the ones the build installs.
 if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the kinsim module is built for")

@@ -33,44 +33,48 @@ struct SurfaceOptions {
 using DepthArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 using RgbArray = py::array_t<std::uint8_t, py::array::c_style>;
 
-/// The surface of a depth map in its camera's optical frame: one vertex per valid pixel centre
-/// on its own ray, plus a ring one pixel outside the image (the border pixels' depth, on the
-/// outer rays) so that rays through the border pixels hit inside the mesh. Each grid quad is
-/// split along its diagonal of smaller depth change; a triangle is kept when its depths differ
-/// by at most max_jump times the nearest of them.
+/// The surface of a depth map in its camera's optical frame: the valid pixel centres on their
+/// own rays are the grid's nodes, with a ring one pixel outside the image (the border pixels'
+/// depth, on the outer rays) so that rays through the border pixels hit inside the surface.
+/// Each grid quad is split along its diagonal of smaller depth change; a triangle is kept when
+/// its depths differ by at most max_jump times the nearest of them. Rays through pixel centres
+/// pass exactly through the nodes, where adjacent triangles meet and a ray can slip between
+/// them, so each triangle has vertices of its own, grown about its centroid by kGrow: the
+/// triangles overlap by a thousandth of their size, and every ray on the surface hits it.
 TriangleMesh depth_surface(const float* depth, const std::uint8_t* rgb, const SensorModel& s,
                            double max_jump) {
+  constexpr float kGrow = 1e-3f;
   const int W = s.width, H = s.height, GW = W + 2, GH = H + 2;
-  auto z_at = [&](int u, int v) {
-    const float z = depth[std::size_t(std::clamp(v, 0, H - 1)) * W + std::clamp(u, 0, W - 1)];
-    return std::isfinite(z) && z > 0.0f ? z : 0.0f;
+  auto pixel_of = [&](int gu, int gv) {
+    return std::size_t(std::clamp(gv - 1, 0, H - 1)) * W + std::size_t(std::clamp(gu - 1, 0, W - 1));
   };
-  TriangleMesh mesh;
-  std::vector<std::uint32_t> index(std::size_t(GW) * GH, ~0u);
-  std::vector<float> grid_z(index.size(), 0.0f);
+  std::vector<float> grid_z(std::size_t(GW) * GH, 0.0f);
+  std::vector<Eigen::Vector3f> node(grid_z.size());
   for (int gv = 0; gv < GH; ++gv)
     for (int gu = 0; gu < GW; ++gu) {
-      const int u = gu - 1, v = gv - 1;
-      const float z = z_at(u, v);
-      if (z == 0.0f) continue;
+      const float z = depth[pixel_of(gu, gv)];
+      if (!(std::isfinite(z) && z > 0.0f)) continue;
       const std::size_t g = std::size_t(gv) * GW + gu;
       grid_z[g] = z;
-      index[g] = std::uint32_t(mesh.vertices.size());
-      mesh.vertices.push_back(z * s.ray(float(u), float(v)));
+      node[g] = z * s.ray(float(gu - 1), float(gv - 1));
+    }
+  TriangleMesh mesh;
+  const float jump = float(max_jump);
+  auto add = [&](std::size_t a, std::size_t b, std::size_t c) {
+    const float za = grid_z[a], zb = grid_z[b], zc = grid_z[c];
+    if (za == 0.0f || zb == 0.0f || zc == 0.0f) return;
+    const float lo = std::min({za, zb, zc}), hi = std::max({za, zb, zc});
+    if (hi - lo > jump * lo) return;
+    const Eigen::Vector3f centroid = (node[a] + node[b] + node[c]) / 3.0f;
+    const auto first = std::uint32_t(mesh.vertices.size());
+    for (const std::size_t g : {a, b, c}) {
+      mesh.vertices.push_back(centroid + (1.0f + kGrow) * (node[g] - centroid));
       if (rgb) {
-        const std::size_t p = (std::size_t(std::clamp(v, 0, H - 1)) * W + std::clamp(u, 0, W - 1));
+        const std::size_t p = pixel_of(int(g % GW), int(g / GW));
         mesh.colors.push_back({rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]});
       }
     }
-  const float jump = float(max_jump);
-  auto connected = [&](std::size_t a, std::size_t b, std::size_t c) {
-    const float za = grid_z[a], zb = grid_z[b], zc = grid_z[c];
-    if (za == 0.0f || zb == 0.0f || zc == 0.0f) return false;
-    const float lo = std::min({za, zb, zc}), hi = std::max({za, zb, zc});
-    return hi - lo <= jump * lo;
-  };
-  auto add = [&](std::size_t a, std::size_t b, std::size_t c) {
-    if (connected(a, b, c)) mesh.triangles.push_back({index[a], index[b], index[c]});
+    mesh.triangles.push_back({first, first + 1, first + 2});
   };
   for (int gv = 0; gv + 1 < GH; ++gv)
     for (int gu = 0; gu + 1 < GW; ++gu) {

@@ -73,3 +73,17 @@ add_test(NAME installed_package_builds_examples
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check_installed_package.sh ${PROJECT_BINARY_DIR}
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(installed_package_builds_examples PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The Python module (python/): one pytest run per file of tests/python, with the module from
+# build/python and the kinsim command whose output its frames are compared with.
+if(TARGET kinsim_python)
+  file(GLOB KINSIM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${KINSIM_PYTHON_TESTS})
+    get_filename_component(name ${test_file} NAME_WE)
+    add_test(NAME python_${name}
+      COMMAND ${KINSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python_${name} PROPERTIES TIMEOUT 120 LABELS python ENVIRONMENT
+      "PYTHONPATH=${KINSIM_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;KINSIM_BINARY=$<TARGET_FILE:kinsim>;KINSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
