@@ -131,16 +131,12 @@ class Simulator {
       throw py::index_error("frame " + std::to_string(index) + " outside 0.." +
                             std::to_string(spec.frames - 1) + " (the scene has " +
                             std::to_string(spec.frames) + " frames)");
-    // The last frame's buffers are reused when no Python object holds them any more (checked
-    // with the GIL held: views are only released under it).
-    std::shared_ptr<Frame> frame =
-        last_ && last_.use_count() == 1 ? last_ : std::make_shared<Frame>();
+    std::shared_ptr<Frame> frame = free_frame();
     {
       py::gil_scoped_release release;
       std::lock_guard<std::mutex> lock(mutex_);
       renderer_->render(int(index), *frame);
     }
-    last_ = frame;
     return PyFrame{std::move(frame), classes_, object_classes_};
   }
 
@@ -149,9 +145,21 @@ class Simulator {
   const std::vector<std::string>& classes() const { return *classes_; }
 
  private:
+  /// A pooled frame that no Python object holds any more (checked with the GIL held: views
+  /// are only released under it), else a new one that joins the pool.
+  std::shared_ptr<Frame> free_frame() {
+    for (const std::shared_ptr<Frame>& f : pool_)
+      if (f.use_count() == 1) return f;
+    pool_.push_back(std::make_shared<Frame>());
+    if (pool_.size() > 2) pool_.erase(pool_.begin());
+    return pool_.back();
+  }
+
   std::unique_ptr<SequenceRenderer> renderer_;
   std::mutex mutex_;  ///< one render at a time: the renderer keeps per-sequence state
-  std::shared_ptr<Frame> last_;
+  /// The last two frames: in `f = sim.render(i)` the previous frame is still held while the
+  /// next renders, so a loop alternates between two buffers and allocates none.
+  std::vector<std::shared_ptr<Frame>> pool_;
   std::shared_ptr<const std::vector<std::string>> classes_, object_classes_;
 };
 
