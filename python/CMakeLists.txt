@@ -31,9 +31,9 @@ set_target_properties(kinsim_python PROPERTIES OUTPUT_NAME _kinsim
 target_compile_definitions(kinsim_python PRIVATE KINSIM_VERSION="${PROJECT_VERSION}"
   KINSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(kinsim_python PRIVATE kinsim::render kinsim::core kinsim_warnings)
-# The static libraries' symbols stay inside the extension: calls between them bind directly, as
-# in the kinsim executable, instead of through the PLT (the per-pixel calls of the noise model
-# cost 8% more that way), and they cannot clash with another extension's copies.
+# The static libraries' symbols stay inside the extension: calls between them bind directly
+# (not through the PLT), and they cannot clash with another extension's copies of yaml-cpp,
+# assimp or tinygltf.
 target_link_options(kinsim_python PRIVATE -Wl,--exclude-libs,ALL)
 
 # The package's Python files, copied beside the extension (again whenever one changes).
