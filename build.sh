@@ -18,6 +18,7 @@ PACKAGES=(
   libembree-dev libassimp-dev libtinygltf-dev libeigen3-dev libpcl-dev libopenexr-dev
   libosmesa6-dev libflann-dev libsvm-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libpng-dev libjpeg-dev libtbb-dev libgtest-dev libbenchmark-dev assimp-testmodels
+  libopen3d-dev  # optional: the Open3D rows of kinsim bench core
   slurm-wlm munge  # the one-node Slurm cluster of the dataset job-array test
 )
 # The sanitizer and fuzzing builds only.

@@ -25,11 +25,11 @@ inline std::string pcd_number(float value) {
   return text;
 }
 
-/// The header up to and including "DATA binary\n". `viewpoint` is VIEWPOINT's tx ty tz qw qx qy
-/// qz, as PCL keeps them (float).
+/// The header up to and including "DATA binary\n" ("DATA binary_compressed\n" when
+/// `compressed`). `viewpoint` is VIEWPOINT's tx ty tz qw qx qy qz, as PCL keeps them (float).
 inline std::string pcd_binary_header(const std::vector<PcdField>& fields, std::size_t width,
                                      std::size_t height, std::size_t points,
-                                     const float (&viewpoint)[7]) {
+                                     const float (&viewpoint)[7], bool compressed = false) {
   std::string names, sizes, types, counts, view;
   for (const PcdField& f : fields) {
     names += " " + f.name;
@@ -41,7 +41,7 @@ inline std::string pcd_binary_header(const std::vector<PcdField>& fields, std::s
   return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS" + names + "\nSIZE" +
          sizes + "\nTYPE" + types + "\nCOUNT" + counts + "\nWIDTH " + std::to_string(width) +
          "\nHEIGHT " + std::to_string(height) + "\nVIEWPOINT" + view + "\nPOINTS " +
-         std::to_string(points) + "\nDATA binary\n";
+         std::to_string(points) + (compressed ? "\nDATA binary_compressed\n" : "\nDATA binary\n");
 }
 
 }  // namespace kinsim

@@ -24,13 +24,51 @@ target_link_libraries(kinsim_harness PUBLIC kinsim::dataset kinsim::procedural k
   kinsim::core kinsim::recognition
   nlohmann_json::nlohmann_json PRIVATE kinsim_warnings embree TBB::tbb)
 
-# kinsim bench core measures against PCL 1.13 in the same process. PCL's headers reach only
-# bench/pcl_baseline.cpp (as system headers, so their warnings stay out of ours); its libraries
-# link into the harness alone.
+# kinsim bench core measures against PCL 1.13 and Open3D 0.16 in the same process. Each baseline
+# is one translation unit built into its own shared module, which the harness loads with dlopen
+# (bench/baseline_module.cpp) when the benchmark runs: the kinsim executable links neither
+# library, so no other command loads PCL, VTK or Open3D at start-up. The modules are written
+# beside the kinsim executable and installed in lib/kinsim/.
+list(REMOVE_ITEM KINSIM_HARNESS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bench/pcl_baseline.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/open3d_baseline.cpp)
+set(KINSIM_MODULE_DIR ${PROJECT_BINARY_DIR}/apps/kinsim)
+set(KINSIM_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/kinsim)
+target_compile_definitions(kinsim_harness PRIVATE
+  KINSIM_MODULE_INSTALL_DIR="${KINSIM_MODULE_INSTALL_DIR}")
+target_link_libraries(kinsim_harness PRIVATE ${CMAKE_DL_LIBS})
+set(KINSIM_BASELINE_MODULES)
+
+# PCL's headers reach bench/pcl_baseline.cpp only, as system headers, so their warnings stay out
+# of ours.
 find_package(PCL 1.13 REQUIRED COMPONENTS common features search kdtree io)
+add_library(kinsim_pcl_baseline MODULE bench/pcl_baseline.cpp)
 kinsim_pcl_sources(bench/pcl_baseline.cpp)
-target_link_libraries(kinsim_harness PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_FEATURES_LIBRARIES}
-  ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_IO_LIBRARIES})
+target_link_libraries(kinsim_pcl_baseline PRIVATE kinsim_warnings kinsim::common
+  ${PCL_COMMON_LIBRARIES} ${PCL_FEATURES_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
+  ${PCL_KDTREE_LIBRARIES} ${PCL_IO_LIBRARIES})
+list(APPEND KINSIM_BASELINE_MODULES kinsim_pcl_baseline)
+
+# Open3D is optional: without it the benchmark says that its rows were not built.
+find_package(Open3D QUIET)  # its version file accepts only an exact request
+find_package(OpenMP QUIET COMPONENTS CXX)
+if(Open3D_FOUND AND Open3D_VERSION VERSION_GREATER_EQUAL 0.16 AND OpenMP_CXX_FOUND)
+  message(STATUS "Open3D ${Open3D_VERSION}: kinsim bench core compares with it")
+  add_library(kinsim_open3d_baseline MODULE bench/open3d_baseline.cpp)
+  # Open3D's include folder as a system one, so its warnings stay out of ours.
+  get_target_property(KINSIM_OPEN3D_INCLUDES Open3D::Open3D INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(kinsim_open3d_baseline SYSTEM PRIVATE ${KINSIM_OPEN3D_INCLUDES})
+  target_link_libraries(kinsim_open3d_baseline PRIVATE kinsim_warnings kinsim::common
+    Open3D::Open3D OpenMP::OpenMP_CXX)
+  list(APPEND KINSIM_BASELINE_MODULES kinsim_open3d_baseline)
+  target_compile_definitions(kinsim_harness PRIVATE KINSIM_OPEN3D_BASELINE=1)
+else()
+  message(STATUS "Open3D 0.16 not found: kinsim bench core runs without its Open3D rows")
+  target_compile_definitions(kinsim_harness PRIVATE KINSIM_OPEN3D_BASELINE=0)
+endif()
+set_target_properties(${KINSIM_BASELINE_MODULES} PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${KINSIM_MODULE_DIR})
+install(TARGETS ${KINSIM_BASELINE_MODULES} LIBRARY DESTINATION ${KINSIM_MODULE_INSTALL_DIR})
+set(KINSIM_BASELINE_MODULES ${KINSIM_BASELINE_MODULES} PARENT_SCOPE)
 
 # The build type reaches the benchmark's machine record only (one file, so changing it rebuilds
 # that file alone).

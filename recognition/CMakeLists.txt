@@ -15,12 +15,17 @@ target_include_directories(kinsim_recognition SYSTEM PRIVATE ${KINSIM_FLANN_INCL
 target_link_libraries(kinsim_recognition PUBLIC kinsim::core kinsim::common Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:kinsim_warnings> TBB::tbb ${KINSIM_LIBSVM_LIBRARY} ${KINSIM_LZ4_LIBRARY})
 # PCL's plane RANSAC and Euclidean clustering reach segmentation/segmentation.cpp alone, as system
-# headers; its libraries link privately.
-find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus search kdtree segmentation)
+# headers. PCL_NO_PRECOMPILE instantiates the few templates it uses from PCL's own sources there,
+# so that no executable linking the library loads libpcl_segmentation and the libraries it
+# brings (features, filters, ml, octree): about 60 ms of dynamic linking at every process start.
+find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus search kdtree)
 kinsim_pcl_sources(segmentation/segmentation.cpp)
-target_link_libraries(kinsim_recognition PRIVATE ${PCL_COMMON_LIBRARIES}
-  ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
-  ${PCL_SEGMENTATION_LIBRARIES})
+set_property(SOURCE segmentation/segmentation.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  PCL_NO_PRECOMPILE)
+# Eigen's false maybe-uninitialized warning inside PCL's covariance template, compiled here.
+set_property(SOURCE segmentation/segmentation.cpp APPEND PROPERTY COMPILE_OPTIONS
+  -Wno-maybe-uninitialized)
+target_link_libraries(kinsim_recognition PRIVATE ${PCL_COMMON_LIBRARIES})
 # The CVFH recognizer's exact kd-tree: FLANN, header-only, as the core finds it (with LZ4 for
 # FLANN's index serialization).
 target_include_directories(kinsim_recognition SYSTEM PRIVATE ${KINSIM_FLANN_INCLUDE_DIR})

@@ -8,4 +8,6 @@ target_link_libraries(kinsim PRIVATE kinsim_warnings kinsim::harness kinsim::dat
 if(TARGET CLI11::CLI11)
   target_link_libraries(kinsim PRIVATE CLI11::CLI11)
 endif()
+# bench core loads the baseline modules at run time: building kinsim builds them.
+add_dependencies(kinsim ${KINSIM_BASELINE_MODULES})
 install(TARGETS kinsim)

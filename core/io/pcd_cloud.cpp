@@ -9,10 +9,12 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
+#include "common/huge_pages.hpp"
 #include "common/pcd_header.hpp"
 #include "core/search/organized_search.hpp"
 
@@ -31,33 +33,6 @@ struct Field {
 
 [[noreturn]] void fail(const std::string& path, const std::string& why) {
   throw std::runtime_error(path + ": " + why);
-}
-
-/// One element of a field as double, from its little-endian bytes.
-double decode(const char* p, const Field& f) {
-  switch (f.type) {
-    case 'F':
-      if (f.size == 4) {
-        float v;
-        std::memcpy(&v, p, 4);
-        return v;
-      } else {
-        double v;
-        std::memcpy(&v, p, 8);
-        return v;
-      }
-    case 'U': {
-      std::uint64_t v = 0;
-      std::memcpy(&v, p, f.size);
-      return double(v);
-    }
-    default: {
-      std::int64_t v = 0;
-      std::memcpy(&v, p, f.size);
-      const int shift = 64 - 8 * f.size;
-      return double((v << shift) >> shift);  /// sign-extend
-    }
-  }
 }
 
 std::uint32_t decode_bits(const char* p) {
@@ -231,6 +206,58 @@ void decode_ascii(const std::string& path, const std::string& bytes, const PcdHe
   });
 }
 
+/// Element 0 of one field of every point, as fill() converts it (through double), to
+/// store(i, value): the field of point i starts at base + i * stride. One loop per SIZE/TYPE, so
+/// the common float fields decode at memory speed.
+template <class Store>
+void each_value(const char* base, std::size_t stride, const Field& f, std::size_t n,
+                Store&& store) {
+  auto loop = [&](auto type) {
+    using T = decltype(type);
+    for (std::size_t i = 0; i < n; ++i) {
+      T v;
+      std::memcpy(&v, base + i * stride, sizeof(T));
+      store(i, double(v));
+    }
+  };
+  if (f.type == 'F') return f.size == 4 ? loop(float()) : loop(double());
+  if (f.type == 'U') {
+    if (f.size == 1) return loop(std::uint8_t());
+    if (f.size == 2) return loop(std::uint16_t());
+    if (f.size == 4) return loop(std::uint32_t());
+    return loop(std::uint64_t());
+  }
+  if (f.size == 1) return loop(std::int8_t());
+  if (f.size == 2) return loop(std::int16_t());
+  if (f.size == 4) return loop(std::int32_t());
+  return loop(std::int64_t());
+}
+
+/// The fields fill() reads, field by field: field f of point i starts at start(f) + i * step(f).
+/// Gives what fill() gives with decode() and decode_bits().
+template <class Start, class Step>
+void fill_fields(PcdCloud& cloud, const PcdHeader& h, std::size_t n, Start&& start, Step&& step) {
+  const Layout& at = h.at;
+  auto column = [&](int f, auto&& store) { each_value(start(f), step(f), h.fields[f], n, store); };
+  const int xyz[3] = {at.x, at.y, at.z};
+  for (int k = 0; k < 3; ++k)
+    column(xyz[k], [&](std::size_t i, double v) { cloud.points[i][k] = float(v); });
+  if (at.rgb >= 0) {
+    const char* p = start(at.rgb);
+    const std::size_t s = step(at.rgb);
+    for (std::size_t i = 0; i < n; ++i) cloud.rgb[i] = decode_bits(p + i * s);
+  }
+  if (at.normals()) {
+    const int nxyz[3] = {at.nx, at.ny, at.nz};
+    for (int k = 0; k < 3; ++k)
+      column(nxyz[k], [&](std::size_t i, double v) { cloud.normals[i][k] = float(v); });
+  }
+  if (at.curvature >= 0)
+    column(at.curvature, [&](std::size_t i, double v) { cloud.curvature[i] = float(v); });
+  if (at.label >= 0)
+    column(at.label, [&](std::size_t i, double v) { cloud.labels[i] = std::uint32_t(v); });
+}
+
 void decode_binary(const std::string& path, const std::string& bytes, const PcdHeader& h,
                    std::size_t n, PcdCloud& cloud) {
   const std::vector<Field>& fields = h.fields;
@@ -239,10 +266,8 @@ void decode_binary(const std::string& path, const std::string& bytes, const PcdH
     fail(path, "binary data ends before POINTS points");
   }
   const char* base = bytes.data() + h.body;
-  fill(
-      cloud, h.at, n,
-      [&](std::size_t i, int f) { return decode(base + i * record + fields[f].offset, fields[f]); },
-      [&](std::size_t i, int f) { return decode_bits(base + i * record + fields[f].offset); });
+  fill_fields(
+      cloud, h, n, [&](int f) { return base + fields[f].offset; }, [&](int) { return record; });
 }
 
 void decode_binary_compressed(const std::string& path, const std::string& bytes, const PcdHeader& h,
@@ -256,19 +281,18 @@ void decode_binary_compressed(const std::string& path, const std::string& bytes,
   if (double(unpacked) != double(n) * double(h.record)) {
     fail(path, "binary_compressed size does not match the fields");
   }
-  std::vector<char> plain;
+  // Every byte is written by the decompression (or it throws): no clearing first.
+  const std::unique_ptr<char[]> plain(new char[unpacked]);
+  prepare_pages(plain.get(), unpacked);
   try {
-    plain = lzf_decompress(bytes.data() + pos + 8, packed, unpacked);
+    lzf_decompress(bytes.data() + pos + 8, packed, plain.get(), unpacked);
   } catch (const std::exception& e) {
     fail(path, e.what());
   }
   /// Field-major: all points' values of the first field, then of the second, ...
-  auto at_byte = [&](std::size_t i, int f) {
-    return plain.data() + fields[f].offset * n + i * std::size_t(fields[f].size) * fields[f].count;
-  };
-  fill(
-      cloud, h.at, n, [&](std::size_t i, int f) { return decode(at_byte(i, f), fields[f]); },
-      [&](std::size_t i, int f) { return decode_bits(at_byte(i, f)); });
+  fill_fields(
+      cloud, h, n, [&](int f) { return plain.get() + fields[f].offset * n; },
+      [&](int f) { return std::size_t(fields[f].size) * fields[f].count; });
 }
 
 /// The fewest bytes POINTS records can take in each encoding; checked before anything is
@@ -295,7 +319,10 @@ std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!in || ec) fail(path, "cannot open file");
-  std::string bytes(std::size_t(size), '\0');
+  std::string bytes;
+  bytes.reserve(std::size_t(size));
+  prepare_pages(bytes.data(), std::size_t(size));
+  bytes.resize(std::size_t(size));
   in.read(bytes.data(), std::streamsize(size));
   if (std::uintmax_t(in.gcount()) != size) fail(path, "read error");
   return bytes;
@@ -313,11 +340,11 @@ PcdCloud read_pcd(const std::string& path) {
   cloud.height = h.height;
   cloud.viewpoint = h.viewpoint;
   const std::size_t n = std::size_t(h.points);
-  cloud.points.resize(n);
-  if (h.at.rgb >= 0) cloud.rgb.resize(n);
-  if (h.at.normals()) cloud.normals.resize(n);
-  if (h.at.curvature >= 0) cloud.curvature.resize(n);
-  if (h.at.label >= 0) cloud.labels.resize(n);
+  cloud.points = huge_page_vector<Eigen::Vector3f>(n);
+  if (h.at.rgb >= 0) cloud.rgb = huge_page_vector<std::uint32_t>(n);
+  if (h.at.normals()) cloud.normals = huge_page_vector<Eigen::Vector3f>(n);
+  if (h.at.curvature >= 0) cloud.curvature = huge_page_vector<float>(n);
+  if (h.at.label >= 0) cloud.labels = huge_page_vector<std::uint32_t>(n);
 
   if (h.data == "ascii")
     decode_ascii(path, bytes, h, n, cloud);
@@ -341,21 +368,51 @@ OrganizedCloud to_organized_cloud(const PcdCloud& pcd) {
   return cloud;
 }
 
+void append_pcd_compressed_body(std::string& out, const char* field_major, std::size_t size,
+                                int threads) {
+  if (size > 0xffffffffu) throw std::runtime_error("too much data for binary_compressed");
+  const std::size_t sizes_at = out.size();
+  out.append(8, '\0');
+  lzf_compress(field_major, size, out, threads);
+  const std::size_t packed = out.size() - sizes_at - 8;
+  if (packed > 0xffffffffu) throw std::runtime_error("too much data for binary_compressed");
+  const std::uint32_t sizes[2] = {std::uint32_t(packed), std::uint32_t(size)};
+  std::memcpy(out.data() + sizes_at, sizes, 8);
+}
+
 void write_point_normal_pcd(const std::string& path, int width, int height,
                             const std::vector<Eigen::Vector3f>& points, const NormalCloud& normals,
-                            const Eigen::Vector3f& viewpoint) {
+                            const Eigen::Vector3f& viewpoint, PcdEncoding encoding, int threads) {
   const float view[7] = {viewpoint.x(), viewpoint.y(), viewpoint.z(), 1, 0, 0, 0};
+  const bool compressed = encoding == PcdEncoding::kBinaryCompressed;
+  const std::size_t n = points.size();
   std::string out = pcd_binary_header(
       {{"x"}, {"y"}, {"z"}, {"normal_x"}, {"normal_y"}, {"normal_z"}, {"curvature"}},
-      std::size_t(width), std::size_t(height), points.size(), view);
-  const std::size_t start = out.size();
-  out.resize(start + points.size() * 28);
-  char* p = out.data() + start;
-  for (std::size_t i = 0; i < points.size(); ++i, p += 28) {
-    const float v[7] = {points[i].x(),          points[i].y(),          points[i].z(),
-                        normals.normals[i].x(), normals.normals[i].y(), normals.normals[i].z(),
-                        normals.curvature[i]};
-    std::memcpy(p, v, 28);
+      std::size_t(width), std::size_t(height), n, view, compressed);
+  // One allocation of the file's size, on huge pages (see common/huge_pages.hpp).
+  const std::size_t most = out.size() + 8 + n * 28 + n * 28 / 32 + 64;
+  out.reserve(most);
+  prepare_pages(out.data(), most);
+  if (compressed) {
+    // Field by field: x of every point, then y, ...; every element is written below.
+    std::unique_ptr<float[]> fields(new float[n * 7]);
+    prepare_pages(fields.get(), n * 28);
+    float* p = fields.get();
+    for (int k = 0; k < 3; ++k)
+      for (std::size_t i = 0; i < n; ++i) p[k * n + i] = points[i][k];
+    for (int k = 0; k < 3; ++k)
+      for (std::size_t i = 0; i < n; ++i) p[(3 + k) * n + i] = normals.normals[i][k];
+    std::memcpy(p + 6 * n, normals.curvature.data(), n * sizeof(float));
+    append_pcd_compressed_body(out, reinterpret_cast<const char*>(p), n * 28, threads);
+  } else {
+    const std::size_t start = out.size();
+    out.resize(start + n * 28);
+    char* p = out.data() + start;
+    for (std::size_t i = 0; i < n; ++i, p += 28) {
+      std::memcpy(p, points[i].data(), 12);
+      std::memcpy(p + 12, normals.normals[i].data(), 12);
+      std::memcpy(p + 24, &normals.curvature[i], 4);
+    }
   }
   write_file_atomic(path, out);
 }

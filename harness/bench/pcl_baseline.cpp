@@ -1,6 +1,10 @@
-/// The one translation unit of the kinsim executable that sees PCL's headers.
+/// The one translation unit that sees PCL's headers: the PCL baseline module of `kinsim bench
+/// core` (kinsim_pcl_baseline.so), loaded by baseline_module.cpp.
 
 #include "harness/bench/pcl_baseline.hpp"
+
+#include <pcl/common/io.h>
+#include <pcl/io/pcd_io.h>
 
 #include <pcl/features/fpfh_omp.h>
 #include <pcl/features/integral_image_normal.h>
@@ -10,15 +14,11 @@
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "common/stopwatch.hpp"
 
 namespace kinsim::harness {
-
-struct PclBaseline::Clouds {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr points = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  pcl::PointCloud<pcl::Normal>::Ptr normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
-};
 
 namespace {
 
@@ -31,9 +31,27 @@ void to_core(const pcl::PointCloud<pcl::Normal>& in, core::NormalCloud& out) {
   }
 }
 
-}  // namespace
+class Pcl final : public PclBaseline {
+ public:
+  explicit Pcl(const core::OrganizedCloud& cloud);
+  double normals(float radius, core::NormalCloud& out) override;
+  double integral_image_normals(const core::NormalOptions& fast, core::NormalCloud& out) override;
+  void set_normals(const core::NormalCloud& normals) override;
+  double pfh(const std::vector<int>& indices, float radius,
+             std::vector<core::PfhSignature>& out) override;
+  double fpfh(float radius, int threads, std::vector<core::FpfhSignature>& out) override;
+  double save_pcd(const std::string& path, bool compressed) override;
+  double load_pcd(const std::string& path) override;
 
-PclBaseline::PclBaseline(const core::OrganizedCloud& cloud) : clouds_(std::make_unique<Clouds>()) {
+ private:
+  struct Clouds {
+    pcl::PointCloud<pcl::PointXYZ>::Ptr points = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    pcl::PointCloud<pcl::Normal>::Ptr normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
+  };
+  std::unique_ptr<Clouds> clouds_;
+};
+
+Pcl::Pcl(const core::OrganizedCloud& cloud) : clouds_(std::make_unique<Clouds>()) {
   auto& p = *clouds_->points;
   p.resize(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i)
@@ -45,9 +63,7 @@ PclBaseline::PclBaseline(const core::OrganizedCloud& cloud) : clouds_(std::make_
       Eigen::Vector4f(cloud.viewpoint.x(), cloud.viewpoint.y(), cloud.viewpoint.z(), 0.0f);
 }
 
-PclBaseline::~PclBaseline() = default;
-
-double PclBaseline::normals(float radius, core::NormalCloud& out) {
+double Pcl::normals(float radius, core::NormalCloud& out) {
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
   ne.setInputCloud(clouds_->points);
   ne.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
@@ -61,8 +77,7 @@ double PclBaseline::normals(float radius, core::NormalCloud& out) {
   return ms;
 }
 
-double PclBaseline::integral_image_normals(const core::NormalOptions& fast,
-                                           core::NormalCloud& out) {
+double Pcl::integral_image_normals(const core::NormalOptions& fast, core::NormalCloud& out) {
   pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
   ne.setNormalEstimationMethod(ne.AVERAGE_3D_GRADIENT);
   ne.setMaxDepthChangeFactor(fast.max_depth_change_factor);
@@ -76,7 +91,7 @@ double PclBaseline::integral_image_normals(const core::NormalOptions& fast,
   return ms;
 }
 
-void PclBaseline::set_normals(const core::NormalCloud& normals) {
+void Pcl::set_normals(const core::NormalCloud& normals) {
   auto& n = *clouds_->normals;
   n.resize(normals.size());
   for (std::size_t i = 0; i < normals.size(); ++i) {
@@ -89,8 +104,8 @@ void PclBaseline::set_normals(const core::NormalCloud& normals) {
   n.is_dense = false;
 }
 
-double PclBaseline::pfh(const std::vector<int>& indices, float radius,
-                        std::vector<core::PfhSignature>& out) {
+double Pcl::pfh(const std::vector<int>& indices, float radius,
+                std::vector<core::PfhSignature>& out) {
   pcl::PFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::PFHSignature125> pfh;
   pfh.setInputCloud(clouds_->points);
   pfh.setInputNormals(clouds_->normals);
@@ -107,7 +122,7 @@ double PclBaseline::pfh(const std::vector<int>& indices, float radius,
   return ms;
 }
 
-double PclBaseline::fpfh(float radius, int threads, std::vector<core::FpfhSignature>& out) {
+double Pcl::fpfh(float radius, int threads, std::vector<core::FpfhSignature>& out) {
   pcl::FPFHEstimationOMP<pcl::PointXYZ, pcl::Normal, pcl::FPFHSignature33> fpfh(
       static_cast<unsigned>(threads));
   fpfh.setInputCloud(clouds_->points);
@@ -124,4 +139,33 @@ double PclBaseline::fpfh(float radius, int threads, std::vector<core::FpfhSignat
   return ms;
 }
 
+double Pcl::save_pcd(const std::string& path, bool compressed) {
+  pcl::PointCloud<pcl::PointNormal> cloud;
+  pcl::concatenateFields(*clouds_->points, *clouds_->normals, cloud);
+  cloud.sensor_origin_ = clouds_->points->sensor_origin_;
+  Stopwatch clock;
+  const int status = compressed ? pcl::io::savePCDFileBinaryCompressed(path, cloud)
+                                : pcl::io::savePCDFileBinary(path, cloud);
+  const double ms = clock.millis();
+  if (status != 0) throw std::runtime_error(path + ": PCL could not write it");
+  return ms;
+}
+
+double Pcl::load_pcd(const std::string& path) {
+  pcl::PointCloud<pcl::PointNormal> cloud;
+  Stopwatch clock;
+  const int status = pcl::io::loadPCDFile(path, cloud);
+  const double ms = clock.millis();
+  if (status != 0) throw std::runtime_error(path + ": PCL could not read it");
+  return ms;
+}
+
+}  // namespace
+
 }  // namespace kinsim::harness
+
+/// The module's one entry point, looked up by name (baseline_module.cpp).
+extern "C" kinsim::harness::PclBaseline* kinsim_pcl_baseline_create(
+    const kinsim::core::OrganizedCloud& cloud) {
+  return new kinsim::harness::Pcl(cloud);
+}
