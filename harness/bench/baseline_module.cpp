@@ -69,6 +69,7 @@ std::unique_ptr<Open3dBaseline> make_open3d_baseline(const core::OrganizedCloud&
   if (!create) return nullptr;
   return std::unique_ptr<Open3dBaseline>(create(cloud, threads));
 #else
+  (void)cloud, (void)threads;
   why = "Open3D was not built (CMake did not find Open3D; install libopen3d-dev and reconfigure)";
   return nullptr;
 #endif

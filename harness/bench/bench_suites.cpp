@@ -58,21 +58,39 @@ std::vector<ReportTable> core_tables(const json& r) {
   for (auto it = r.begin(); it != r.end(); ++it) {
     const json& per = it.value();
     ReportTable t{
-        "Perception core vs PCL 1.13, " + it.key() + " (" +
-            per["input"]["source"].get<std::string>() + ", " + fmt(per["threads"], "%.0f") +
-            " threads)",
-        {"section", "radius (cm)", "kinsim ms", "PCL ms", "ratio (PCL / kinsim)", "target"},
+        "Perception core vs PCL 1.13 and Open3D 0.16 (radius / hybrid search for normals), " +
+            it.key() + " (" + per["input"]["source"].get<std::string>() + ", " +
+            fmt(per["threads"], "%.0f") + " threads)",
+        {"section", "radius (cm)", "kinsim ms", "PCL ms", "ratio (PCL / kinsim)", "Open3D ms",
+         "ratio (Open3D / kinsim)", "target"},
         {}};
-    for (const char* key : {"normals_exact", "normals_fast", "pfh", "fpfh"}) {
+    for (const char* key : {"normals_exact", "normals_fast", "pfh", "fpfh", "pcd_write_binary",
+                            "pcd_write_compressed", "pcd_read_binary", "pcd_read_compressed"}) {
       if (!per.contains(key)) continue;
       for (const json& row : per[key]) {
         std::string target = "";
-        if (row.contains("target"))
+        if (row.contains("target") && row["target"].contains("ratio"))
           target = ">= " + fmt(row["target"]["ratio"], "%g") + "x " +
                    (row["target"]["met"].get<bool>() ? "met" : "not met");
+        else if (row.contains("target"))
+          target = "<= " + fmt(row["target"]["ms"], "%g") + " ms " +
+                   (row["target"]["met"].get<bool>() ? "met" : "not met");
+        // Open3D: one time for FPFH, radius-only and hybrid for normals ("radius / hybrid").
+        std::string open3d_ms = "-", open3d_ratio = "-";
+        if (row.contains("open3d")) {
+          const json& o = row["open3d"];
+          if (o.contains("ms")) {
+            open3d_ms = fmt(o["ms"]), open3d_ratio = fmt(o["ratio"], "%.1f");
+          } else if (o.contains("radius") && o.contains("hybrid")) {
+            open3d_ms = fmt(o["radius"]["ms"]) + " / " + fmt(o["hybrid"]["ms"]);
+            open3d_ratio =
+                fmt(o["radius"]["ratio"], "%.1f") + " / " + fmt(o["hybrid"]["ratio"], "%.1f");
+          }
+        }
         t.rows.push_back(
             {key, row["radius"].is_null() ? "-" : fmt(row["radius"].get<double>() * 100, "%.1f"),
-             fmt(row["kinsim_ms"]), fmt(row["pcl_ms"]), fmt(row["ratio"], "%.1f"), target});
+             fmt(row["kinsim_ms"]), fmt(row["pcl_ms"]), fmt(row["ratio"], "%.1f"), open3d_ms,
+             open3d_ratio, target});
       }
     }
     tables.push_back(t);
@@ -137,8 +155,8 @@ const std::vector<BenchSuite>& bench_suites() {
   static const std::vector<BenchSuite> suites = {
       {"render", "the virtual Kinect's frame rate beside Embree's bare tile loop", render_suite,
        render_tables, nullptr},
-      {"core", "normals, PFH and FPFH against PCL 1.13 on the same frame, by radius", core_suite,
-       core_tables, core_plots},
+      {"core", "normals, PFH, FPFH and PCD I/O against PCL 1.13 and Open3D 0.16 on the same frame",
+       core_suite, core_tables, core_plots},
       {"motion", "motion detection between consecutive frames of the default sequence",
        motion_suite, motion_tables, nullptr},
       {"pipeline", "the online moving-shape system's stages per frame (render to class)",
