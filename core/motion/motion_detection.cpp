@@ -260,6 +260,72 @@ void check_frame(const OrganizedCloud& c, const NormalCloud& normals, const char
     throw std::invalid_argument(std::string(which) + " curvatures do not match its points");
 }
 
+/// Each region's box, flag counts and the centroid of its points that moved here.
+void summarize_regions(const std::vector<RegionSpan>& spans, const std::vector<int>& region_pixels,
+                       const OrganizedCloud& cur, MotionResult& r) {
+  const int W = cur.width, H = cur.height;
+  r.regions.clear();
+  r.moving_pixels = 0;
+  for (const RegionSpan& s : spans) {
+    MotionRegion g;
+    g.u_min = W, g.v_min = H, g.u_max = -1, g.v_max = -1;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t q = s.begin; q < s.end; ++q) {
+      const int p = region_pixels[q];
+      const int v = p / W, u = p - v * W;
+      g.u_min = std::min(g.u_min, u), g.u_max = std::max(g.u_max, u);
+      g.v_min = std::min(g.v_min, v), g.v_max = std::max(g.v_max, v);
+      const std::uint8_t f = r.mask[std::size_t(p)];
+      g.moved_here += (f & MotionFlags::kMovedHere) != 0;
+      g.moved_away += (f & MotionFlags::kMovedAway) != 0;
+      if ((f & MotionFlags::kMovedHere) && cur.valid(std::size_t(p))) {
+        sum += cur.points[std::size_t(p)].cast<double>();
+        ++g.points;
+      }
+    }
+    g.pixels = int(s.size());
+    if (g.points > 0) g.centroid = (sum / g.points).cast<float>();
+    r.moving_pixels += s.size();
+    r.regions.push_back(g);
+  }
+}
+
+/// The valid pixels flagged as moved here, and their points.
+void collect_moving_points(const OrganizedCloud& cur, MotionResult& r) {
+  const std::size_t n = cur.size();
+  r.moving_indices.clear();
+  r.moving_points.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + 8 <= n && i % 8 == 0) {  // the mask is mostly empty: skip it a word at a time
+      std::uint64_t word;
+      std::memcpy(&word, &r.mask[i], 8);
+      if (word == 0) {
+        i += 7;
+        continue;
+      }
+    }
+    if ((r.mask[i] & MotionFlags::kMovedHere) && cur.valid(i)) {
+      r.moving_indices.push_back(int(i));
+      r.moving_points.push_back(cur.points[i]);
+    }
+  }
+}
+
+/// The second look at each candidate pixel, with the row test's thresholds.
+Explanation explanation(const RowTest& test, const MotionOptions& options,
+                        const OrganizedCloud& prev, const OrganizedCloud& cur) {
+  Explanation why;
+  why.limit = test.limit;
+  why.cos_angle = test.cos_angle;
+  why.max_curvature = test.max_curvature;
+  why.search_px = options.search_px;
+  why.shadow_fb = float(cur.intrinsics.fx * double(options.baseline));
+  why.shadow_margin_px = options.shadow_margin_px;
+  why.width = cur.width, why.height = cur.height;
+  why.prev = prev.points.data(), why.cur = cur.points.data();
+  return why;
+}
+
 }  // namespace
 
 MotionResult MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_normals,
@@ -292,15 +358,7 @@ void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_
   const float* prev_c = curvatures ? prev_normals.curvature.data() : no_curvature_.data();
   const float* cur_c = curvatures ? cur_normals.curvature.data() : no_curvature_.data();
 
-  Explanation why;
-  why.limit = test.limit;
-  why.cos_angle = test.cos_angle;
-  why.max_curvature = test.max_curvature;
-  why.search_px = options_.search_px;
-  why.shadow_fb = float(cur.intrinsics.fx * double(options_.baseline));
-  why.shadow_margin_px = options_.shadow_margin_px;
-  why.width = W, why.height = H;
-  why.prev = prev.points.data(), why.cur = cur.points.data();
+  Explanation why = explanation(test, options_, prev, cur);
   if (normals) {
     why.prev_n = prev_normals.normals.data(), why.cur_n = cur_normals.normals.data();
     why.prev_c = prev_c, why.cur_c = cur_c;
@@ -346,46 +404,8 @@ void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_
       connected_regions(r.mask, W, H, options_.min_region_pixels, region_pixels_);
 
   // Regions and moving points, one thread: sums in a fixed order.
-  r.regions.clear();
-  r.moving_pixels = 0;
-  for (const RegionSpan& s : spans) {
-    MotionRegion g;
-    g.u_min = W, g.v_min = H, g.u_max = -1, g.v_max = -1;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (std::size_t q = s.begin; q < s.end; ++q) {
-      const int p = region_pixels_[q];
-      const int v = p / W, u = p - v * W;
-      g.u_min = std::min(g.u_min, u), g.u_max = std::max(g.u_max, u);
-      g.v_min = std::min(g.v_min, v), g.v_max = std::max(g.v_max, v);
-      const std::uint8_t f = r.mask[std::size_t(p)];
-      g.moved_here += (f & MotionFlags::kMovedHere) != 0;
-      g.moved_away += (f & MotionFlags::kMovedAway) != 0;
-      if ((f & MotionFlags::kMovedHere) && cur.valid(std::size_t(p))) {
-        sum += cur.points[std::size_t(p)].cast<double>();
-        ++g.points;
-      }
-    }
-    g.pixels = int(s.size());
-    if (g.points > 0) g.centroid = (sum / g.points).cast<float>();
-    r.moving_pixels += s.size();
-    r.regions.push_back(g);
-  }
-  r.moving_indices.clear();
-  r.moving_points.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i + 8 <= n && i % 8 == 0) {  // the mask is mostly empty: skip it a word at a time
-      std::uint64_t word;
-      std::memcpy(&word, &r.mask[i], 8);
-      if (word == 0) {
-        i += 7;
-        continue;
-      }
-    }
-    if ((r.mask[i] & MotionFlags::kMovedHere) && cur.valid(i)) {
-      r.moving_indices.push_back(int(i));
-      r.moving_points.push_back(cur.points[i]);
-    }
-  }
+  summarize_regions(spans, region_pixels_, cur, r);
+  collect_moving_points(cur, r);
 }
 
 }  // namespace kinsim::core
