@@ -74,10 +74,19 @@ run_fuzzers() {
     name=$(basename "$target")
     local corpus="tests/fuzz/corpus/${name#fuzz_}"
     local work="$BUILD_DIR/fuzz-corpus/${name#fuzz_}"
+    local budget=(-max_total_time="$seconds")
+    # KINSIM_FUZZ_RUNS: a fixed number of inputs from a fixed seed and an empty work corpus, so a
+    # run is the same every time (CI); without it, SECONDS of fresh mutations that build on the
+    # inputs earlier runs kept.
+    if [ -n "${KINSIM_FUZZ_RUNS:-}" ]; then
+      work="$BUILD_DIR/fuzz-corpus-fixed/${name#fuzz_}"
+      rm -rf "$work"
+      budget+=(-runs="$KINSIM_FUZZ_RUNS" -seed=1)
+    fi
     mkdir -p "$work"
-    echo "build.sh: $name for ${seconds} s (seeds: $corpus)" >&2
+    echo "build.sh: $name for ${seconds} s at most (seeds: $corpus)" >&2
     # New inputs go to the build folder's corpus; the repository's seeds stay as committed.
-    if ! "$target" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
+    if ! "$target" "${budget[@]}" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
         -print_final_stats=1 -artifact_prefix="$BUILD_DIR/fuzz-" "$work" "$corpus" \
         >"$BUILD_DIR/$name.log" 2>&1; then
       echo "build.sh: $name found a failure; see $BUILD_DIR/$name.log and $BUILD_DIR/fuzz-*" >&2

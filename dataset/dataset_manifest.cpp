@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/json_count.hpp"
 #include "dataset/folder_paths.hpp"
 
 #include "common/atomic_file.hpp"
@@ -28,13 +29,13 @@ std::string dataset_layout::shard_file(int shard, int num_shards) {
 ManifestRecord parse_manifest_line(const std::string& line) {
   const nlohmann::json j = nlohmann::json::parse(line);  // throws on malformed text
   ManifestRecord r;
-  r.index = j.at("index").get<std::size_t>();
+  r.index = json_count(j.at("index"), "index");
   r.key = j.at("key").get<std::string>();
   for (const auto& f : j.at("files")) {
     const std::string path = f.at("path").get<std::string>();
     if (!path_inside_folder(path)) throw std::runtime_error("a path outside the dataset folder");
     r.files.push_back(
-        {path, f.at("sha256").get<std::string>(), f.at("bytes").get<std::uintmax_t>()});
+        {path, f.at("sha256").get<std::string>(), json_count(f.at("bytes"), "bytes")});
   }
   r.line = line;
   return r;
@@ -94,7 +95,7 @@ std::size_t described_samples(const fs::path& dir) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(file.string() + ": missing (not a kinsim dataset folder?)");
   try {
-    return nlohmann::json::parse(in).at("num_samples").get<std::size_t>();
+    return json_count(nlohmann::json::parse(in).at("num_samples"), "num_samples");
   } catch (const std::exception&) {
     throw std::runtime_error(file.string() + ": malformed (no num_samples)");
   }

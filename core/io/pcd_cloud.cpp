@@ -151,7 +151,9 @@ void lay_out(const std::string& path, PcdHeader& h) {
 }
 
 /// A label field's value; one no uint32 holds (NaN in a float field, a negative integer) is 0.
-std::uint32_t label_of(double v) { return v >= 0.0 && v <= 4294967295.0 ? std::uint32_t(v) : 0u; }
+std::uint32_t label_of(double v) {
+  return v >= 0.0 && v <= 4294967295.0 ? std::uint32_t(v) : 0u;
+}
 
 /// Every encoding reduces to "element e of field f of point i" as a value or as bits.
 template <class Value, class Bits>
@@ -258,7 +260,7 @@ void fill_fields(PcdCloud& cloud, const PcdHeader& h, std::size_t n, Start&& sta
   if (at.curvature >= 0)
     column(at.curvature, [&](std::size_t i, double v) { cloud.curvature[i] = float(v); });
   if (at.label >= 0)
-    column(at.label, [&](std::size_t i, double v) { cloud.labels[i] = std::uint32_t(v); });
+    column(at.label, [&](std::size_t i, double v) { cloud.labels[i] = label_of(v); });
 }
 
 void decode_binary(const std::string& path, const std::string& bytes, const PcdHeader& h,

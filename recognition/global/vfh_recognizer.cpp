@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/json_count.hpp"
+
 namespace kinsim::recognition {
 
 using nlohmann::json;
@@ -98,9 +100,9 @@ VfhRecognizer VfhRecognizer::deserialize(const std::string& bytes) {
   try {
     header = json::parse(bytes.substr(magic_end + 1, header_end - magic_end - 1));
     const json& s = header.at("sections");
-    svm_size = s.at("svm").get<std::size_t>();
-    views_size = s.at("views").get<std::size_t>();
-    features_size = s.at("features").get<std::size_t>();
+    svm_size = json_count(s.at("svm"), "sections.svm");
+    views_size = json_count(s.at("views"), "sections.views");
+    features_size = json_count(s.at("features"), "sections.features");
     const json& d = header.at("descriptor");
     const auto mode = core::parse_vfh_mode(d.at("mode").get<std::string>());
     if (!mode) throw std::runtime_error("unknown VFH mode in the model header");

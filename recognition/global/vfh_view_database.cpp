@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/json_count.hpp"
+
 namespace kinsim::recognition {
 
 using nlohmann::json;
@@ -73,7 +75,7 @@ VfhViewDatabase VfhViewDatabase::from_parts(const std::string& records_jsonl,
       r.azimuth_deg = j.at("azimuth_deg").get<double>();
       r.distance = j.at("distance").get<double>();
       r.object_in_camera = j.at("object_in_camera").get<std::array<double, 7>>();
-      r.points = j.at("points").get<std::size_t>();
+      r.points = json_count(j.at("points"), "points");
       if (j.contains("extent")) {
         const auto e = j.at("extent").get<std::array<float, kViewExtentFigures>>();
         r.extent = ViewExtent{e[0], e[1], e[2]};
