@@ -8,6 +8,7 @@
 #include "procedural/procedural_model.hpp"
 #include "render/mesh/mesh_import.hpp"
 #include "render/scene/scene_spec.hpp"
+#include "render/scene/yaml_reader.hpp"
 
 namespace kinsim {
 
@@ -47,7 +48,8 @@ DatasetPlan plan_dataset(const DatasetSpec& spec, std::vector<std::string>* warn
         try {
           cached = std::make_shared<const Model>(import_model(*e.mesh, warnings));
         } catch (const MeshError& err) {
-          throw SceneError(spec.file + ":" + std::to_string(e.line) + ": " + err.what());
+          throw SceneError(spec.file + ":" + std::to_string(e.line) + ": " +
+                           one_line_cause(err.what()));
         }
       }
       base.mesh = cached;

@@ -5,6 +5,7 @@
 
 #include "render/mesh/mesh_import.hpp"
 #include "render/mesh/primitives.hpp"
+#include "render/scene/yaml_reader.hpp"
 
 namespace kinsim {
 
@@ -76,8 +77,8 @@ World World::build(const SceneSpec& spec, std::vector<std::string>* warnings) {
         try {
           cached = std::make_shared<const Model>(import_model(*o.mesh, warnings));
         } catch (const MeshError& e) {
-          throw SceneError(spec.file + ":" + std::to_string(o.line) + ": object '" + o.name +
-                           "': " + e.what());
+          throw SceneError(spec.file + ":" + std::to_string(o.line) + ": " +
+                           one_line_cause("object '" + o.name + "': " + e.what()));
         }
       }
       obj.model = cached;

@@ -18,6 +18,24 @@
 
 namespace kinsim {
 
+/// A cause fit for one line: control characters (a quoted key's newline, yaml-cpp quoting the
+/// character it stopped at) escaped, and at most 300 characters.
+inline std::string one_line_cause(const std::string& cause) {
+  std::string out;
+  for (unsigned char c : cause) {
+    if (out.size() >= 300) return out + " ...";
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c < 0x20 || c == 0x7f) {
+      static const char* const kHex = "0123456789abcdef";
+      out += std::string("\\x") + kHex[c >> 4] + kHex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 /// One file's reader: every failure names that file and the offending node's line.
 class YamlReader {
  public:
@@ -31,7 +49,7 @@ class YamlReader {
     std::ostringstream msg;
     msg << file_;
     if (line > 0) msg << ":" << line;
-    msg << ": " << cause;
+    msg << ": " << one_line_cause(cause);
     throw SceneError(msg.str());
   }
 
@@ -103,7 +121,7 @@ namespace yaml_detail {
   std::ostringstream msg;
   msg << file;
   if (mark.line >= 0) msg << ":" << mark.line + 1;
-  msg << ": " << cause;
+  msg << ": " << one_line_cause(cause);
   throw SceneError(msg.str());
 }
 
@@ -150,7 +168,8 @@ inline int second_document_line(const std::string& yaml) {
       if (content || ended) return line_no;
       content = line.find_first_not_of(" \t\r", 3) != std::string::npos &&
                 line[line.find_first_not_of(" \t\r", 3)] != '#';
-    } else if (line.rfind("...", 0) == 0 && line.find_first_not_of(" \t\r", 3) == std::string::npos) {
+    } else if (line.rfind("...", 0) == 0 &&
+               line.find_first_not_of(" \t\r", 3) == std::string::npos) {
       ended = true;
     } else if (!blank && line[0] != '%') {
       if (ended) return line_no;
