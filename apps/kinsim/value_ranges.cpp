@@ -1,5 +1,7 @@
 #include "apps/kinsim/value_ranges.hpp"
 
+#include "common/numbers.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -23,7 +25,7 @@ constexpr ValueRange kRanges[] = {
     {"--radii", 1e-4, 0.5},
     {"--normal-radius", 1e-4, 0.5},
     {"--cluster-tolerance", 1e-4, 1.0},
-    {"--angle-threshold", 0, 3.14159265358979323846},
+    {"--angle-threshold", 0, kPi},
     {"--curvature-threshold", 0, 1},
     {"--min-points", 1, 1e9},
     {"--min-cluster", 1, 1e9},

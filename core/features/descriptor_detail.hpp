@@ -7,11 +7,12 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "common/numbers.hpp"
 
 namespace kinsim::core::detail {
 
 /// PCL's d_pi_: 1 / 2π formed in float.
-inline constexpr float kInvTwoPi = 1.0f / (2.0f * static_cast<float>(M_PI));
+inline constexpr float kInvTwoPi = 1.0f / (2.0f * static_cast<float>(kPi));
 
 inline int clamp_bin(double scaled, int bins) {
   const double f = std::floor(scaled);
@@ -22,7 +23,7 @@ inline int clamp_bin(double scaled, int bins) {
 
 /// f1 ∈ [−π, π].
 inline int angle_bin(float f1, int bins) {
-  return clamp_bin(bins * ((f1 + M_PI) * kInvTwoPi), bins);
+  return clamp_bin(bins * ((f1 + kPi) * kInvTwoPi), bins);
 }
 
 /// f2, f3 ∈ [−1, 1].

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.hpp"
+#include "common/numbers.hpp"
 #include "common/parallel.hpp"
 #include "common/stopwatch.hpp"
 #include "core/features/descriptors.hpp"
@@ -183,7 +184,7 @@ nlohmann::json angle_agreement(const core::NormalCloud& ours, const core::Normal
   for (std::size_t i = 0; i < ours.size() && i < theirs.size(); ++i) {
     if (!ours.normals[i].allFinite() || !theirs.normals[i].allFinite()) continue;
     const double cosine = std::abs(double(ours.normals[i].dot(theirs.normals[i])));
-    deg.push_back(std::acos(std::min(1.0, cosine)) * 180.0 / M_PI);
+    deg.push_back(std::acos(std::min(1.0, cosine)) * 180.0 / kPi);
     within_1 += deg.back() <= 1.0;
   }
   return {{"compared", deg.size()},
@@ -309,7 +310,7 @@ Measurement normals_fast(Context& c, float) {
       if (ours.normals[i].allFinite() && exact.normals[i].allFinite())
         deg.push_back(
             std::acos(std::clamp(double(ours.normals[i].dot(exact.normals[i])), -1.0, 1.0)) *
-            180.0 / M_PI);
+            180.0 / kPi);
     const double med = percentile(deg, 0.5), p95 = percentile(deg, 0.95);
     errors.push_back({{"radius", r}, {"points", deg.size()}, {"median", med}, {"p95", p95}});
     char buf[64];

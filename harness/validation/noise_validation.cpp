@@ -206,7 +206,7 @@ TiltMeasurement measure_tilt(double angle_deg, int threads) {
   const double n = std::max<std::size_t>(1, crop.size());
   m.sigma_axial = residual_sigma(target.noisy(axial_only()), clean, crop);
   m.sigma_expected = std::sqrt(expected2 / n);
-  m.sigma_nominal = axial.sigma(1.5, angle_deg * M_PI / 180);
+  m.sigma_nominal = axial.sigma(1.5, angle_deg * kPi / 180);
   const Frame full = target.noisy(config);
   int valid = 0;
   m.sigma_total = residual_sigma(full, clean, crop, &valid);

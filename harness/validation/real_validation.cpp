@@ -21,7 +21,7 @@ namespace kinsim::harness {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kDegPerRad = 180.0 / kPi;
 
 double median(std::vector<double> v) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/numbers.hpp"
 #include "common/parallel.hpp"
 #include "render/noise/window_links.hpp"
 
@@ -10,7 +11,7 @@ namespace kinsim {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+constexpr double kDeg = kPi / 180;
 
 }  // namespace
 

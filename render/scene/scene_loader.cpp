@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/numbers.hpp"
 #include "render/scene/noise_loader.hpp"
 #include "render/scene/scene_spec.hpp"
 #include "render/scene/yaml_reader.hpp"
@@ -55,7 +56,7 @@ namespace {
 constexpr double kMaxCoordinate = 1e4;
 
 Eigen::Quaterniond rpy_deg(const Eigen::Vector3d& rpy) {
-  constexpr double kDeg = M_PI / 180.0;
+  constexpr double kDeg = kPi / 180.0;
   // R = Rz(yaw) * Ry(pitch) * Rx(roll): rotate about x, then y, then z (fixed axes).
   return Eigen::AngleAxisd(rpy.z() * kDeg, Eigen::Vector3d::UnitZ()) *
          Eigen::AngleAxisd(rpy.y() * kDeg, Eigen::Vector3d::UnitY()) *
