@@ -150,8 +150,9 @@ void lay_out(const std::string& path, PcdHeader& h) {
   if (at.x < 0 || at.y < 0 || at.z < 0) fail(path, "fields x y z are required");
 }
 
-/// A label field's value; one no uint32 holds (NaN in a float field, a negative integer) is 0.
-std::uint32_t label_of(double v) {
+/// A label or packed-colour value as uint32; one no uint32 holds (NaN in a float field, a
+/// negative integer) is 0, never the undefined conversion.
+std::uint32_t uint32_or_zero(double v) {
   return v >= 0.0 && v <= 4294967295.0 ? std::uint32_t(v) : 0u;
 }
 
@@ -167,7 +168,7 @@ void fill(PcdCloud& cloud, const Layout& at, std::size_t n, Value&& value, Bits&
       cloud.normals[i] =
           Eigen::Vector3f(float(value(i, at.nx)), float(value(i, at.ny)), float(value(i, at.nz)));
     if (at.curvature >= 0) cloud.curvature[i] = float(value(i, at.curvature));
-    if (at.label >= 0) cloud.labels[i] = label_of(value(i, at.label));
+    if (at.label >= 0) cloud.labels[i] = uint32_or_zero(value(i, at.label));
   }
 }
 
@@ -207,7 +208,7 @@ void decode_ascii(const std::string& path, const std::string& bytes, const PcdHe
       std::memcpy(&b, &packed, 4);
       return b;
     }
-    return v >= 0.0 && v <= 4294967295.0 ? std::uint32_t(v) : 0u;
+    return uint32_or_zero(v);
   });
 }
 
@@ -260,7 +261,7 @@ void fill_fields(PcdCloud& cloud, const PcdHeader& h, std::size_t n, Start&& sta
   if (at.curvature >= 0)
     column(at.curvature, [&](std::size_t i, double v) { cloud.curvature[i] = float(v); });
   if (at.label >= 0)
-    column(at.label, [&](std::size_t i, double v) { cloud.labels[i] = label_of(v); });
+    column(at.label, [&](std::size_t i, double v) { cloud.labels[i] = uint32_or_zero(v); });
 }
 
 void decode_binary(const std::string& path, const std::string& bytes, const PcdHeader& h,
