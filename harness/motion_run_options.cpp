@@ -66,6 +66,7 @@ nlohmann::json MotionRunOptions::json() const {
             {"steps_per_px", decimal(d.steps_per_px)},
             {"step_factor", decimal(d.step_factor)}}},
           {"normal_angle_deg", decimal(m.normal_angle_deg)},
+          {"turn_median_factor", decimal(m.turn_median_factor)},
           {"max_curvature", decimal(m.max_curvature)},
           {"shadow", {{"baseline_m", decimal(m.baseline)}, {"margin_px", m.shadow_margin_px}}},
           {"appear_vanish", m.appear_vanish},

@@ -25,6 +25,10 @@ void add_motion_options(CLI::App* cmd, harness::MotionRunOptions& o) {
       ->capture_default_str();
   cmd->add_option("--angle", m.normal_angle_deg, "Normal turn that counts as motion (degrees)")
       ->capture_default_str();
+  cmd->add_option("--turn-factor", m.turn_median_factor,
+                  "... and more than this many times the median turn of static surfaces at the "
+                  "same depth (0: the fixed angle alone)")
+      ->capture_default_str();
   cmd->add_option("--max-curvature", m.max_curvature,
                   "Normals with a larger curvature are not trusted for the turn test (0: all)")
       ->capture_default_str();

@@ -23,6 +23,7 @@ struct NoiseFitArgs {
   std::uint64_t seed = 1;
   int rounds = 4;
   int threads = 0;
+  int devices = RealValidationOptions{}.devices;
 };
 
 void run_noise_fit(const NoiseFitArgs& a) {
@@ -33,6 +34,7 @@ void run_noise_fit(const NoiseFitArgs& a) {
   NoiseFitOptions options;
   options.validation.seed = options.validation.plane.seed = a.seed;
   options.validation.threads = a.threads;
+  options.validation.devices = a.devices;
   options.rounds = a.rounds;
   // At most one evaluation up and one down per parameter per sweep, and the start.
   const long most = 1 + 2L * a.rounds * long(free_parameters(start->model).size());
@@ -71,6 +73,9 @@ void add_noise_command(CLI::App& app) {
   fit->add_option("--model", a->model, "Model to fit: kinect (default) or kinect-fast");
   fit->add_option("--rounds", a->rounds, "Coordinate-descent sweeps (default 4)");
   fit->add_option("--seed", a->seed, "Seed of the plane fit and the noise");
+  fit->add_option("--devices", a->devices,
+                  "Simulated devices whose mean figures are compared with the real frames")
+      ->capture_default_str();
   fit->add_option("--threads", a->threads, "Threads (0 = all cores)");
   fit->callback([a] { run_noise_fit(*a); });
 }

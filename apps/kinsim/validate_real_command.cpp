@@ -24,6 +24,7 @@ struct ValidateRealArgs {
   std::string noise_profile;
   std::uint64_t seed = 1;
   int threads = 0;
+  int devices = RealValidationOptions{}.devices;
 };
 
 void run_validate_real(const ValidateRealArgs& a) {
@@ -37,6 +38,7 @@ void run_validate_real(const ValidateRealArgs& a) {
   RealValidationOptions options;
   options.seed = options.plane.seed = a.seed;
   options.threads = a.threads;
+  options.devices = a.devices;
   RealValidation r;
   try {
     r = validate_real(a.frames, *noise, noise_name, options);
@@ -66,6 +68,9 @@ void add_validate_real_command(CLI::App& app) {
                   "Noise profile to simulate instead (as `kinsim noise fit` writes it)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--seed", a->seed, "Seed of the plane fit and the noise");
+  cmd->add_option("--devices", a->devices,
+                  "Simulated devices whose mean figures are compared with the real frames")
+      ->capture_default_str();
   cmd->add_option("--threads", a->threads, "Threads (0 = all cores)");
   cmd->callback([a] { run_validate_real(*a); });
 }

@@ -9,6 +9,7 @@
 #include "common/parallel.hpp"
 #include "common/simd.hpp"
 #include "core/motion/connected_regions.hpp"
+#include "core/motion/turn_noise.hpp"
 
 namespace kinsim::core {
 
@@ -16,14 +17,14 @@ namespace {
 
 /// Rows per task: a VGA frame splits into a few dozen tasks, enough to balance two cores.
 constexpr std::size_t kRowGrain = 16;
-constexpr double kRadiansPerDegree = kPi / 180.0;
 
 /// The per-pixel test, branch-free so that it vectorizes: for one row, the flags each pixel
 /// gets from its own depths and normals. `p` and `c` are the rows' x y z triples; `np`, `nc`
 /// their normals and `kp`, `kc` their curvatures (normals null: no turn test).
 struct RowTest {
   DepthChangeThreshold::Polynomial limit;
-  float cos_angle = 0, max_curvature = 0;
+  TurnNoise turn;  // per depth band, the dot product below which normals turned
+  float max_curvature = 0;
   bool appear_vanish = true;
 };
 
@@ -59,7 +60,7 @@ void candidate_row_turn(const float* p, const float* c, const float* np, const f
         np[3 * u] * nc[3 * u] + np[3 * u + 1] * nc[3 * u + 1] + np[3 * u + 2] * nc[3 * u + 2];
     // Trusted normals that turned, where the depth stayed: the same place, a turned surface.
     // NaN normals or curvatures never compare true.
-    const int turned = (dz <= limit) & (dz >= -limit) & (dot < t.cos_angle) &
+    const int turned = (dz <= limit) & (dz >= -limit) & (dot < t.turn.limit_at(zm)) &
                        (kp[u] <= t.max_curvature) & (kc[u] <= t.max_curvature);
     const int appear = av & (pv ^ 1) & cv, vanish = av & pv & (cv ^ 1);
     out[u] = std::uint8_t((nearer | appear | turned) | ((farther | vanish | turned) << 1));
@@ -95,7 +96,8 @@ KINSIM_SIMD_CLONES
 bool nearby_8(const Eigen::Vector3f* prev, const Eigen::Vector3f* cur,
               const Eigen::Vector3f* prev_n, const Eigen::Vector3f* cur_n, const float* prev_c,
               const float* cur_c, std::size_t i, int width,
-              const DepthChangeThreshold::Polynomial& limit, float cos_angle, float max_curvature) {
+              const DepthChangeThreshold::Polynomial& limit, const TurnNoise& turn,
+              float max_curvature) {
   const std::ptrdiff_t w = width;
   const std::ptrdiff_t offsets[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
   const float zp = prev[i].z(), zc = cur[i].z();
@@ -120,6 +122,7 @@ bool nearby_8(const Eigen::Vector3f* prev, const Eigen::Vector3f* cur,
     pck[j] = prev_c[k], cck[j] = cur_c[k];
   }
   const Eigen::Vector3f np = prev_n[i], nc = cur_n[i];
+  const float cos_angle = turn.limit_at(zp > zc ? zp : zc);
   const int tp = prev_c[i] <= max_curvature, tc = cur_c[i] <= max_curvature;
   for (int j = 0; j < 8; ++j) {
     // The current surface seen at neighbour k before, or the previous one seen at k now.
@@ -136,7 +139,8 @@ bool nearby_8(const Eigen::Vector3f* prev, const Eigen::Vector3f* cur,
 /// The explanations that clear a candidate, pixel by pixel: few pixels are candidates.
 struct Explanation {
   DepthChangeThreshold::Polynomial limit;
-  float cos_angle = 0, max_curvature = 0;
+  const TurnNoise* turn = nullptr;
+  float max_curvature = 0;
   int search_px = 1;
   float shadow_fb = 0;  // px m: stream focal length * baseline; 0: no shadow test
   int shadow_margin_px = 0;
@@ -149,7 +153,7 @@ struct Explanation {
   bool turned(std::size_t a, std::size_t b) const {
     if (!prev_n) return false;
     if (!(prev_c[a] <= max_curvature && cur_c[b] <= max_curvature)) return false;
-    return prev_n[a].dot(cur_n[b]) < cos_angle;
+    return prev_n[a].dot(cur_n[b]) < turn->limit_at(std::max(prev[a].z(), cur[b].z()));
   }
 
   /// Depths za (previous frame) and zb (current) are the same surface's: within the threshold.
@@ -182,8 +186,7 @@ struct Explanation {
   /// nearby() for the 8-neighbourhood of a pixel off the border, without branches: all 16
   /// comparisons, combined with bitwise operators (a candidate's outcome is unpredictable).
   bool nearby_interior(std::size_t i) const {
-    return nearby_8(prev, cur, prev_n, cur_n, prev_c, cur_c, i, width, limit, cos_angle,
-                    max_curvature);
+    return nearby_8(prev, cur, prev_n, cur_n, prev_c, cur_c, i, width, limit, *turn, max_curvature);
   }
 
   /// Pixel u of a row, at depth z in one frame, has no return in the other, whose depths along
@@ -316,7 +319,7 @@ Explanation explanation(const RowTest& test, const MotionOptions& options,
                         const OrganizedCloud& prev, const OrganizedCloud& cur) {
   Explanation why;
   why.limit = test.limit;
-  why.cos_angle = test.cos_angle;
+  why.turn = &test.turn;
   why.max_curvature = test.max_curvature;
   why.search_px = options.search_px;
   why.shadow_fb = float(cur.intrinsics.fx * double(options.baseline));
@@ -350,13 +353,17 @@ void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_
                           !prev_normals.curvature.empty() && !cur_normals.curvature.empty();
   RowTest test;
   test.limit = options_.depth.polynomial();
-  test.cos_angle = float(std::cos(double(options_.normal_angle_deg) * kRadiansPerDegree));
   // Without curvatures every normal is trusted: a curvature of 0 against a bound of 1.
   test.max_curvature = curvatures ? options_.max_curvature : 1.0f;
   test.appear_vanish = options_.appear_vanish;
   if (normals && !curvatures) no_curvature_.assign(n, 0.0f);
   const float* prev_c = curvatures ? prev_normals.curvature.data() : no_curvature_.data();
   const float* cur_c = curvatures ? cur_normals.curvature.data() : no_curvature_.data();
+  const TurnNoiseOptions turn{options_.normal_angle_deg, options_.turn_median_factor};
+  if (normals)
+    test.turn = measure_turn_noise(prev.points.data(), cur.points.data(),
+                                   prev_normals.normals.data(), cur_normals.normals.data(), prev_c,
+                                   cur_c, W, H, test.limit, test.max_curvature, turn);
 
   Explanation why = explanation(test, options_, prev, cur);
   if (normals) {

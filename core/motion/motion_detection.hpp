@@ -32,6 +32,10 @@ struct MotionOptions {
   /// while static surfaces' fast normals over 30-pixel windows turn by 0.9-1.5 deg (median,
   /// 1.5-3.5 m).
   float normal_angle_deg = 8.0f;
+  /// ... and by more than this many times the median turn of the static surfaces at the same
+  /// depth in the same pair of frames (turn_noise.hpp): a structured-light sensor's correlated
+  /// error turns static normals by several degrees far away. 0: the fixed angle alone.
+  float turn_median_factor = 3.0f;
   /// Normals whose curvature (λ0 / (λ0 + λ1 + λ2)) exceeds this are not trusted for the turn
   /// test: their window spans an edge or a crease, and moves with what is beside it. 0: off.
   /// 0.12 keeps the ball's noisy normals (Kinect noise at 1.7 m) and drops those that mix two

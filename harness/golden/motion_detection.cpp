@@ -18,14 +18,11 @@ std::vector<GoldenCase> motion_detection_cases() {
   c.file = "motion_detection.json";
   c.fast = false;
   c.what =
-      "motion detection precision/recall on scenes/default.yaml with the kinect-white "
-      "noise (validate-motion --noise kinect-white)";
+      "motion detection precision/recall on scenes/default.yaml with its own (kinect) noise "
+      "(validate-motion)";
   c.compute = [](const GoldenRun& r) {
-    // The detector's thresholds are tuned on the per-pixel model; on the structured-light
-    // sensor's correlated error they are not yet (docs/noise-model.md).
     const MotionRunOptions options;
-    SceneOverrides scene;
-    scene.noise = "kinect-white";
+    const SceneOverrides scene;
     const nlohmann::json report =
         motion_validation_report(validate_motion(scene.load(), options, r.threads), options);
     if (!report["all_criteria_met"].get<bool>())
@@ -37,7 +34,7 @@ std::vector<GoldenCase> motion_detection_cases() {
     rule.tolerance = [](const std::string& path) -> std::optional<Tolerance> {
       if (path.rfind("options", 0) == 0) return std::nullopt;  // parameters: equal
       if (path == "precision" || path == "recall" || path == "recall_all" ||
-          path.rfind("criteria", 0) == 0)
+          path.rfind("criteria", 0) == 0 || path.rfind("worst_pair", 0) == 0)
         return Tolerance{0.0, 0.01};
       if (path.rfind("pairs", 0) == 0) return Tolerance{0.01, 20.0};
       return Tolerance{0.01, 0.0};  // summed counts, frames

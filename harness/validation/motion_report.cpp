@@ -9,12 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.hpp"
 #include "harness/motion_run_options.hpp"
 #include "harness/pictures/motion_pictures.hpp"
 #include "harness/scene_overrides.hpp"
 #include "harness/usage.hpp"
 #include "harness/validation/motion_validation.hpp"
-#include "common/atomic_file.hpp"
 #include "render/io/png_io.hpp"
 
 namespace kinsim::harness {
@@ -41,6 +41,29 @@ json figures_json(const MotionFrameFigures& f) {
           {"regions", f.regions}};
 }
 
+/// The pair with the lowest precision and the one with the lowest recall (pairs whose figure is
+/// undefined, with nothing detected or nothing observable, are skipped).
+struct WorstPairs {
+  const MotionFrameFigures* precision = nullptr;
+  const MotionFrameFigures* recall = nullptr;
+  double precision_value = 1, recall_value = 1;
+};
+
+WorstPairs worst_pairs(const MotionValidation& v) {
+  WorstPairs w;
+  for (const MotionFrameFigures& f : v.pairs) {
+    if (f.detected > 0) {
+      const double p = double(f.true_positive) / double(f.detected);
+      if (!w.precision || p < w.precision_value) w.precision = &f, w.precision_value = p;
+    }
+    if (f.observable > 0) {
+      const double r = double(f.true_positive) / double(f.observable);
+      if (!w.recall || r < w.recall_value) w.recall = &f, w.recall_value = r;
+    }
+  }
+  return w;
+}
+
 }  // namespace
 
 nlohmann::json motion_validation_report(const MotionValidation& v, const MotionRunOptions& o) {
@@ -64,7 +87,10 @@ nlohmann::json motion_validation_report(const MotionValidation& v, const MotionR
       {"observable", "ground-truth pixels with a depth return in frame i-1 or frame i"},
       {"precision", "true_positive / detected, summed over every frame pair"},
       {"recall", "true_positive / observable, summed over every frame pair"},
-      {"recall_all", "true_positive / ground_truth (unobservable pixels count as missed)"}};
+      {"recall_all", "true_positive / ground_truth (unobservable pixels count as missed)"},
+      {"worst_pair",
+       "the frame pair with the lowest precision, and the one with the lowest "
+       "recall, and their values"}};
   j["scene"] = v.scene;
   j["sensor"] = v.sensor;
   j["noise"] = v.noise;
@@ -74,6 +100,12 @@ nlohmann::json motion_validation_report(const MotionValidation& v, const MotionR
   j["recall"] = num(v.recall());
   j["recall_all"] = num(v.recall_all());
   j["total"] = figures_json(v.total);
+  const WorstPairs w = worst_pairs(v);
+  j["worst_pair"] = {
+      {"precision", w.precision ? json{{"frame", w.precision->frame}, {"value", w.precision_value}}
+                                : json(nullptr)},
+      {"recall",
+       w.recall ? json{{"frame", w.recall->frame}, {"value", w.recall_value}} : json(nullptr)}};
   json pairs = json::array();
   for (const MotionFrameFigures& f : v.pairs) {
     json p = figures_json(f);
@@ -129,6 +161,10 @@ void run_validate_motion(const ValidateMotionOptions& a) {
               v.noise.c_str(), v.frames);
   std::printf("  precision %.4f (>= %.2f)  recall %.4f (>= %.2f)  recall incl. unobservable %.4f\n",
               v.precision(), kMinPrecision, v.recall(), kMinRecall, v.recall_all());
+  const WorstPairs w = worst_pairs(v);
+  if (w.precision && w.recall)
+    std::printf("  worst pair: precision %.4f (frame %d), recall %.4f (frame %d)\n",
+                w.precision_value, w.precision->frame, w.recall_value, w.recall->frame);
   std::printf("  median per frame: normals %.2f ms, motion detection %.2f ms (not a benchmark)\n",
               v.normals_ms, v.motion_ms);
   std::printf("  report: %s/report.json\n", a.out.c_str());

@@ -429,11 +429,61 @@ RealFrameTarget::RealFrameTarget(const std::string& file, const RealValidationOp
 RealFrameTarget::~RealFrameTarget() = default;
 RealFrameTarget::RealFrameTarget(RealFrameTarget&&) noexcept = default;
 
-FrameComparison RealFrameTarget::compare(const NoiseConfig& noise) const {
+namespace {
+
+/// The mean of each figure over the devices that measured the band (NaN figures skipped).
+BandStatistics mean_statistics(const std::vector<BandStatistics>& devices) {
+  BandStatistics m = devices.front();
+  const auto mean_of = [&devices](auto figure) {
+    double sum = 0;
+    int n = 0;
+    for (const BandStatistics& s : devices) {
+      const double v = figure(s);
+      if (std::isfinite(v)) sum += v, ++n;
+    }
+    return n > 0 ? sum / n : double(NAN);
+  };
+  m.sigma = mean_of([](const BandStatistics& s) { return s.sigma; });
+  m.spacing = mean_of([](const BandStatistics& s) { return s.spacing; });
+  for (std::size_t k = 0; k < m.normal_angle.size(); ++k)
+    m.normal_angle[k] = mean_of([k](const BandStatistics& s) { return s.normal_angle[k]; });
+  for (std::size_t k = 0; k < m.acf_rows.size(); ++k)
+    m.acf_rows[k] = mean_of(
+        [k](const BandStatistics& s) { return k < s.acf_rows.size() ? s.acf_rows[k] : NAN; });
+  for (std::size_t k = 0; k < m.acf_cols.size(); ++k)
+    m.acf_cols[k] = mean_of(
+        [k](const BandStatistics& s) { return k < s.acf_cols.size() ? s.acf_cols[k] : NAN; });
+  return m;
+}
+
+}  // namespace
+
+std::vector<BandStatistics> RealFrameTarget::simulate(const NoiseConfig& noise, int device) const {
   Frame frame = clean_;
-  if (noise.enabled()) NoiseModel(noise).apply(frame, renderer_->caster(), options_.seed);
+  NoiseConfig config = noise;
+  config.pattern.device_seed = noise.pattern.device_seed + std::uint64_t(device);
+  if (config.enabled())
+    NoiseModel(config).apply(frame, renderer_->caster(), options_.seed + std::uint64_t(device));
   const core::OrganizedCloud sim = masked_cloud(organized_cloud(frame), sim_mask_);
   const std::vector<std::vector<int>> sim_bands = depth_bands(sim, options_.band_width);
+  std::vector<BandStatistics> out;
+  for (int index : band_index_) {
+    const std::size_t k = std::size_t(index);
+    BandStatistics s;
+    // The real band qualified; the simulated one is measured down to a quarter of that.
+    if (k < sim_bands.size() && int(sim_bands[k].size()) * 4 >= min_band_points(sim.width))
+      s = measure_band(sim, sim_bands[k], plane_.plane.normal, options_);
+    else if (k < sim_bands.size())
+      s.count = int(sim_bands[k].size());
+    out.push_back(s);
+  }
+  return out;
+}
+
+FrameComparison RealFrameTarget::compare(const NoiseConfig& noise) const {
+  const int devices = noise.enabled() ? std::max(1, options_.devices) : 1;
+  std::vector<std::vector<BandStatistics>> per_device;
+  for (int d = 0; d < devices; ++d) per_device.push_back(simulate(noise, d));
   FrameComparison out;
   out.file = file_;
   out.width = real_.width, out.height = real_.height;
@@ -441,15 +491,11 @@ FrameComparison RealFrameTarget::compare(const NoiseConfig& noise) const {
   out.mask_pixels = plane_.mask_pixels;
   out.plane_color = color_;
   for (std::size_t b = 0; b < band_index_.size(); ++b) {
-    const std::size_t k = std::size_t(band_index_[b]);
-    BandStatistics s;
-    // The real band qualified; the simulated one is measured down to a quarter of that.
-    if (k < sim_bands.size() && int(sim_bands[k].size()) * 4 >= min_band_points(sim.width))
-      s = measure_band(sim, sim_bands[k], plane_.plane.normal, options_);
-    else if (k < sim_bands.size())
-      s.count = int(sim_bands[k].size());
-    const double z_lo = double(k) * options_.band_width;
-    out.bands.push_back(compare_band(z_lo, z_lo + options_.band_width, real_bands_[b], s));
+    std::vector<BandStatistics> band;
+    for (const auto& device : per_device) band.push_back(device[b]);
+    const double z_lo = double(band_index_[b]) * options_.band_width;
+    out.bands.push_back(
+        compare_band(z_lo, z_lo + options_.band_width, real_bands_[b], mean_statistics(band)));
   }
   out.verdicts = frame_verdicts(out.bands);
   return out;
@@ -494,6 +540,7 @@ nlohmann::json real_validation_json(const RealValidation& validation) {
           {"seed", o.seed},
           {"band_width_m", o.band_width},
           {"normal_stride", o.normal_stride},
+          {"devices", o.devices},
           {"tolerances",
            {{"sigma_median_deviation", 0.2},
             {"sigma_worst_deviation", 0.4},

@@ -46,6 +46,11 @@ struct RealValidationOptions {
   /// Normals are estimated on every stride-th pixel of each row and column of a band (the
   /// neighbourhoods still use every pixel): the median angle needs no more.
   int normal_stride = 2;
+  /// The simulated figures are the mean over this many devices (pattern.device_seed, device_seed
+  /// + 1, ...; each with its own noise seed): a real frame comes from some device whose pattern
+  /// and distortion are unknown, so it is compared with what the model's devices give on
+  /// average, not with one random device.
+  int devices = 4;
   PlaneFitOptions plane;
 };
 
@@ -109,6 +114,8 @@ class RealFrameTarget {
   ~RealFrameTarget();
   RealFrameTarget(RealFrameTarget&&) noexcept;
 
+  /// The real bands against the noisy render's, the simulated figures averaged over
+  /// options.devices devices.
   FrameComparison compare(const NoiseConfig& noise) const;
   const FramePlane& plane() const { return plane_; }
   const Frame& clean() const { return clean_; }
@@ -117,6 +124,9 @@ class RealFrameTarget {
   const std::array<int, 3>& color() const { return color_; }
 
  private:
+  /// The bands' figures on the render with `noise` as the device-th device gives it.
+  std::vector<BandStatistics> simulate(const NoiseConfig& noise, int device) const;
+
   std::string file_;
   RealValidationOptions options_;
   core::OrganizedCloud real_;  ///< masked: NaN off the plane

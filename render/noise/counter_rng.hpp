@@ -67,6 +67,10 @@ class CounterRng {
 /// uniform in [0, 1) from bits 8-31. A loop over whole rows that vectorizes (counter_rng.cpp).
 void box_muller_uniforms(std::uint64_t stream_key, std::uint64_t first_pixel, int count, float* u1,
                          float* u2);
+/// The same with a key of its own for each pixel: u1[k], u2[k] from
+/// splitmix64(keys[k] + (first_pixel + k) * 0x9E3779B97F4A7C15), as bits() gives them.
+void box_muller_uniforms(const std::uint64_t* keys, std::uint64_t first_pixel, int count, float* u1,
+                         float* u2);
 
 class GaussianRow {
  public:
@@ -78,6 +82,13 @@ class GaussianRow {
     radius_ = (-2.0f * u1_.log()).sqrt();
     x_ = radius_ * u2_.cos();
     if (pairs) y_ = radius_ * u2_.sin();
+  }
+  /// Normal deviates of `count` pixels each drawn from its own key (`keys[k]`, a stream key).
+  void fill(const std::uint64_t* keys, std::uint64_t first_pixel, int count) {
+    u1_.resize(count), u2_.resize(count);
+    box_muller_uniforms(keys, first_pixel, count, u1_.data(), u2_.data());
+    radius_ = (-2.0f * u1_.log()).sqrt();
+    x_ = radius_ * u2_.cos();
   }
   float x(int k) const { return x_[k]; }
   const float* x_data() const { return x_.data(); }

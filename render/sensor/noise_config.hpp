@@ -65,13 +65,16 @@ struct SpecklePatternConfig {
 /// reflectance * cos(incidence at the projector) / distance^2 (Lambertian), plus ambient IR,
 /// times laser speckle (the projector's coherent light on a rough surface: a multiplicative
 /// grain of contrast speckle_contrast, Goodman 2007, that the reference recording does not
-/// share); sensor noise has variance read_noise^2 + shot_noise^2 * signal (photon shot noise).
+/// share, and that stays put while neither camera nor surface moves); sensor noise has variance
+/// read_noise^2 + shot_noise^2 * signal (photon shot noise), new in every frame.
 struct IrImageConfig {
-  double ambient = 0.02;          ///< ambient IR reflected by a white surface, indoors
-  double speckle_contrast = 0.3;  ///< standard deviation / mean of the speckle grain
-  double read_noise = 0.002;      ///< electronic noise floor
-  double shot_noise = 0.02;       ///< shot-noise gain
-  double blur_sigma_px = 0.5;     ///< the IR camera's optics and binning, Gaussian, px
+  double ambient = 0.02;  ///< ambient IR reflected by a white surface, indoors
+  /// Standard deviation / mean of the speckle grain, averaged over a pixel: `kinsim noise fit`
+  /// on tests/data/kinect_grabber_332395.pcd over 4 simulated devices gives 0.106 (from 0.3).
+  double speckle_contrast = 0.1;
+  double read_noise = 0.002;   ///< electronic noise floor
+  double shot_noise = 0.02;    ///< shot-noise gain
+  double blur_sigma_px = 0.5;  ///< the IR camera's optics and binning, Gaussian, px
 };
 // Where a scene gives an object no `ir_reflectance`, a surface reflects its colour's luma
 // (Rec. 601 on the 8-bit values): black surfaces return nothing, as on a Kinect.

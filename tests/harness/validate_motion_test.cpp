@@ -25,9 +25,9 @@ TEST(ValidateMotion, TargetsMetAndTheGoldenFiguresReproduced) {
   const fs::path dir =
       fs::temp_directory_path() / ("kinsim_validate_motion_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  // The per-pixel model the detector is tuned on (the golden case runs the same).
-  const std::string cmd = std::string(KINSIM_BINARY) +
-                          " validate-motion --noise kinect-white --threads 2 --out " +
+  // The default scene with its own noise, the structured-light sensor (the golden case runs
+  // the same).
+  const std::string cmd = std::string(KINSIM_BINARY) + " validate-motion --threads 2 --out " +
                           dir.string() + " > " + dir.string() + ".log 2>&1";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
@@ -37,6 +37,13 @@ TEST(ValidateMotion, TargetsMetAndTheGoldenFiguresReproduced) {
   EXPECT_GE(r["precision"].get<double>(), 0.95);
   EXPECT_GE(r["recall"].get<double>(), 0.90);
   EXPECT_EQ(r["pairs"].size(), 29u);
+  // The worst pair is one of the pairs, and no better than the whole sequence.
+  const nlohmann::json& worst = r["worst_pair"];
+  EXPECT_LE(worst["precision"]["value"].get<double>(), r["precision"].get<double>());
+  EXPECT_LE(worst["recall"]["value"].get<double>(), r["recall"].get<double>());
+  const nlohmann::json& pair = r["pairs"][worst["recall"]["frame"].get<int>() - 1];
+  EXPECT_DOUBLE_EQ(worst["recall"]["value"].get<double>(),
+                   pair["true_positive"].get<double>() / pair["observable"].get<double>());
 
   // Same seed, same frames: the counts match the golden file; 1% absorbs float differences
   // between CPUs and Embree code paths.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "common/parallel.hpp"
 
@@ -40,7 +41,8 @@ void gaussian_blur(std::vector<float>& image, int width, int height, double sigm
 }
 
 void IrImage::render(const Frame& frame, const std::vector<float>& reflectance,
-                     const SpecklePattern& pattern, double fb, const CounterRng& rng, int threads,
+                     const SpecklePattern& pattern, double fb, const CounterRng& rng,
+                     const std::vector<std::uint64_t>& speckle_keys, int threads,
                      std::vector<float>& image) const {
   const int W = frame.width(), H = frame.height();
   image.assign(frame.size(), 0.f);
@@ -69,8 +71,14 @@ void IrImage::render(const Frame& frame, const std::vector<float>& reflectance,
   if (contrast > 0.f)
     parallel_for(std::size_t(H), threads, [&](std::size_t v) {
       thread_local GaussianRow normal;
+      thread_local std::vector<std::uint64_t> keys;
       const std::size_t row = v * std::size_t(W);
-      normal.fill(rng, row, W, NoiseStream::kSpeckle, /*pairs=*/false);
+      keys.resize(std::size_t(W));
+      for (int u = 0; u < W; ++u) {
+        const std::size_t id = frame.instance_id[row + std::size_t(u)];
+        keys[std::size_t(u)] = speckle_keys[id < speckle_keys.size() ? id : 0];
+      }
+      normal.fill(keys.data(), row, W);
       for (int u = 0; u < W; ++u)
         image[row + std::size_t(u)] *= std::max(0.f, 1.f + contrast * normal.x(u));
     });
@@ -88,6 +96,28 @@ void IrImage::render(const Frame& frame, const std::vector<float>& reflectance,
       px += std::sqrt(read2 + shot2 * std::max(px, 0.f)) * normal.x(u);
     }
   });
+}
+
+void speckle_keys(const World& world, const Eigen::Isometry3d& world_from_camera, double time,
+                  std::uint64_t seed, std::vector<std::uint64_t>& keys) {
+  const std::uint64_t still = splitmix64(splitmix64(seed) ^ std::uint64_t(NoiseStream::kSpeckle));
+  keys.assign(world.objects().size() + 1, still);
+  const bool camera_moves = world.camera_trajectory().moves();
+  const Eigen::Affine3d camera_from_world(world_from_camera.inverse());
+  for (const WorldObject& object : world.objects()) {
+    // What never moves against the camera keeps one pattern for the whole sequence.
+    if (!camera_moves && !object.moves()) continue;
+    std::uint64_t key = splitmix64(still ^ object.instance_id);
+    for (const Eigen::Affine3d& part : object.part_transforms(time)) {
+      const Eigen::Matrix<double, 3, 4> m = (camera_from_world * part).matrix().topRows<3>();
+      for (int k = 0; k < 12; ++k) {
+        std::uint64_t bits;
+        std::memcpy(&bits, m.data() + k, sizeof bits);
+        key = splitmix64(key ^ bits);
+      }
+    }
+    if (object.instance_id < keys.size()) keys[object.instance_id] = key;
+  }
 }
 
 void ir_reflectance(const Frame& frame, const std::vector<float>& by_instance,

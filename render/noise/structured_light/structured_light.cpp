@@ -81,7 +81,8 @@ void StructuredLight::apply(Frame& frame, const Caster& caster, std::uint64_t se
     if (objects[k].ir_reflectance) by_instance_[k] = float(*objects[k].ir_reflectance);
   ir_reflectance(m, by_instance_, reflectance_);
   const CounterRng rng(seed, std::uint64_t(frame.index));
-  ir_image_.render(m, reflectance_, *pattern_, fb, rng, threads, ir_);
+  speckle_keys(caster.world(), frame.world_from_camera, frame.time, seed, speckle_keys_);
+  ir_image_.render(m, reflectance_, *pattern_, fb, rng, speckle_keys_, threads, ir_);
   times_.ir = lap();
   // 3. Matching, searched around the disparities the window's surfaces have.
   true_disparity_.resize(m.size());

@@ -5,8 +5,8 @@
 ///   3. BlockMatcher     window correlation against the reference pattern, 1/8 px disparity
 ///   4. depth            z = f b / (f b / z_ref - d), whole millimetres, the range limits
 /// on the 640 px IR image; narrower streams take every k-th pixel of its depth. The pattern
-/// and the device's disparity distortion belong to the device (pattern.device_seed), the IR
-/// camera's noise to the frame.
+/// and the device's disparity distortion belong to the device (pattern.device_seed), the laser
+/// speckle to the surfaces where they are, the IR camera's noise to the frame.
 
 #include <cstdint>
 #include <memory>
@@ -51,6 +51,7 @@ class StructuredLight {
   mutable ReferencePattern reference_;
   mutable Frame matching_;
   mutable std::vector<float> reflectance_, by_instance_, ir_, true_disparity_, disparity_;
+  mutable std::vector<std::uint64_t> speckle_keys_;
   mutable Times times_;
 };
 
