@@ -85,12 +85,13 @@ bool encode(WriteHandles* h, const EncodeJob* job) {
   return true;
 }
 
-void write_png(const std::filesystem::path& file, int width, int height, int color_type,
-               int bit_depth, int channels, const void* pixels) {
+/// The PNG file's bytes; `what` names the image in messages.
+std::string encode_png(const std::string& what, int width, int height, int color_type,
+                       int bit_depth, int channels, const void* pixels) {
   if (width <= 0 || height <= 0)
-    throw std::runtime_error(file.string() + ": invalid image size " + std::to_string(width) + "x" +
+    throw std::runtime_error(what + ": invalid image size " + std::to_string(width) + "x" +
                              std::to_string(height));
-  if (!pixels) throw std::runtime_error(file.string() + ": no pixel data");
+  if (!pixels) throw std::runtime_error(what + ": no pixel data");
 
   const std::size_t row_bytes =
       static_cast<std::size_t>(width) * static_cast<std::size_t>(channels * bit_depth / 8);
@@ -104,12 +105,18 @@ void write_png(const std::filesystem::path& file, int width, int height, int col
   WriteHandles h;
   h.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
   if (h.png) h.info = png_create_info_struct(h.png);
-  if (!h.png || !h.info) throw std::runtime_error(file.string() + ": out of memory");
+  if (!h.png || !h.info) throw std::runtime_error(what + ": out of memory");
 
   const EncodeJob job{width, height, color_type, bit_depth, rows.data(), &sink};
-  if (!encode(&h, &job)) throw std::runtime_error(file.string() + ": " + error.message);
-  if (sink.failed) throw std::runtime_error(file.string() + ": out of memory");
-  write_file_atomic(file, sink.bytes);
+  if (!encode(&h, &job)) throw std::runtime_error(what + ": " + error.message);
+  if (sink.failed) throw std::runtime_error(what + ": out of memory");
+  return std::move(sink.bytes);
+}
+
+void write_png(const std::filesystem::path& file, int width, int height, int color_type,
+               int bit_depth, int channels, const void* pixels) {
+  write_file_atomic(
+      file, encode_png(file.string(), width, height, color_type, bit_depth, channels, pixels));
 }
 
 struct MemorySource {
@@ -179,6 +186,18 @@ void write_png_rgb8(const std::filesystem::path& file, int width, int height,
 void write_png_gray16(const std::filesystem::path& file, int width, int height,
                       const std::uint16_t* values) {
   write_png(file, width, height, PNG_COLOR_TYPE_GRAY, 16, 1, values);
+}
+
+std::string png_rgb8_bytes(int width, int height, const std::uint8_t* rgb) {
+  return encode_png("RGB image", width, height, PNG_COLOR_TYPE_RGB, 8, 3, rgb);
+}
+
+std::string png_gray8_bytes(int width, int height, const std::uint8_t* values) {
+  return encode_png("8-bit image", width, height, PNG_COLOR_TYPE_GRAY, 8, 1, values);
+}
+
+std::string png_gray16_bytes(int width, int height, const std::uint16_t* values) {
+  return encode_png("16-bit image", width, height, PNG_COLOR_TYPE_GRAY, 16, 1, values);
 }
 
 PngImage read_png(const std::filesystem::path& file) {
