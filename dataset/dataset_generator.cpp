@@ -17,6 +17,10 @@
 
 #include "common/atomic_file.hpp"
 #include "common/parallel.hpp"
+#include "dataset/bop_layout.hpp"
+#include "dataset/bop_model.hpp"
+#include "dataset/bop_sample.hpp"
+#include "dataset/bop_scene_files.hpp"
 #include "dataset/dataset_manifest.hpp"
 #include "dataset/model_stage.hpp"
 #include "render/io/pcd_io.hpp"
@@ -79,6 +83,7 @@ class Journal {
 /// noise models.
 struct Worker {
   std::unique_ptr<ModelStage> stage;
+  std::unique_ptr<bop::ObjectSilhouette> silhouette;  ///< the BOP layout's; of stage's object
   Frame frame;
   Frame unoccluded;
   PointSet object;
@@ -142,12 +147,42 @@ json room_record(const ModelStage& stage, const SensorModel& sensor,
       {"occluders", occluders}};
 }
 
+/// The sample's files in the kinsim layout: the frame and the object's cloud as PCD.
+json kinsim_files(const fs::path& dir, const DatasetSample& s, Worker& w) {
+  const SampleFiles files = sample_files(s);
+  frame_pcd_bytes(w.frame, Eigen::Isometry3d::Identity(), w.frame_bytes);
+  return {write_hashed(dir, files.frame_path, w.frame_bytes),
+          write_hashed(dir, files.object_path, points_pcd_bytes(w.object))};
+}
+
+/// The sample's files in the BOP layout (with the object's model at its first image); its
+/// entries of the scene files go into the record's "bop".
+json bop_files(const fs::path& dir, const bop::ImageId& id, const Eigen::Isometry3d& object_pose,
+               Worker& w, json& record) {
+  if (!w.silhouette) w.silhouette = std::make_unique<bop::ObjectSilhouette>(w.stage->object());
+  bop::SampleFiles b =
+      bop::sample_files(id, w.frame, ModelStage::kObjectLabel, *w.silhouette, object_pose);
+  if (id.im_id == 0) {
+    const bop::BopModel model = bop::bop_model(w.stage->object());
+    b.files.emplace_back(bop::model_path(id.obj_id),
+                         bop::model_ply_bytes(model, "kinsim " + w.stage->object().name + ", mm"));
+    b.annotation["model_info"] = bop::model_info(model);
+  }
+  json files = json::array();
+  for (const auto& [path, bytes] : b.files) files.push_back(write_hashed(dir, path, bytes));
+  record["bop"] = std::move(b.annotation);
+  return files;
+}
+
 std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, const DatasetSample& s,
-                          const fs::path& dir, Worker& w) {
+                          const DatasetRunOptions& o, Worker& w) {
+  const fs::path& dir = o.out;
   const DatasetInstance& inst = plan.instances[s.instance];
-  if (!w.stage || w.stage->instance() != s.instance)
+  if (!w.stage || w.stage->instance() != s.instance) {
     w.stage = std::make_unique<ModelStage>(inst, spec.floor, inst.room ? &*spec.room : nullptr,
                                            spec.views, spec.seed);
+    w.silhouette.reset();
+  }
   const SensorModel& sensor = spec.sensors[s.sensor];
   const Eigen::Isometry3d camera =
       w.stage->camera(s.azimuth_deg, s.distance, spec.views.sensor_height);
@@ -171,7 +206,6 @@ std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, cons
     object.points.push_back(f.points[i]);
     object.colors.push_back(f.rgb[i]);
   }
-  const SampleFiles files = sample_files(s);
   json record;
   record["index"] = s.index;
   record["key"] = s.key;
@@ -194,9 +228,10 @@ std::string render_sample(const DatasetSpec& spec, const DatasetPlan& plan, cons
   record["object_pixels"] = pixels;
   record["object_points"] = object.size();
   if (w.stage->in_room()) record["room"] = room_record(*w.stage, sensor, camera, f, w.unoccluded);
-  frame_pcd_bytes(f, Eigen::Isometry3d::Identity(), w.frame_bytes);
-  record["files"] = {write_hashed(dir, files.frame_path, w.frame_bytes),
-                     write_hashed(dir, files.object_path, points_pcd_bytes(object))};
+  json files = o.layout == dataset_layout::kBopLayout
+                   ? bop_files(dir, bop::image_id(spec, plan, s), object_pose, w, record)
+                   : kinsim_files(dir, s, w);
+  record["files"] = std::move(files);
   return record.dump();
 }
 
@@ -235,15 +270,53 @@ void prepare_folder(const fs::path& dir, const std::string& description) {
   write_file_atomic(file, description);
 }
 
-/// True when some sample file of this dataset is in place under samples/.
+/// True when some sample file of this dataset is in place: any file but dataset.json and the
+/// journal.
 bool any_sample_written(const fs::path& dir) {
   std::error_code ec;
-  return fs::exists(dir / "samples", ec) && !fs::is_empty(dir / "samples", ec);
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string top = fs::relative(it->path(), dir, ec).begin()->string();
+    if (top == dataset_layout::kDescription || top == dataset_layout::kJournal) continue;
+    if (it->is_regular_file(ec)) return true;
+  }
+  return false;
 }
 
 }  // namespace
 
-std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan) {
+namespace {
+
+/// dataset.json's account of the BOP layout: the mapping of dataset/bop_layout.hpp.
+void describe_bop_layout(json& d) {
+  d["layout"] = dataset_layout::kBopLayout;
+  d["files"] = {
+      {"models/obj_<obj_id>.ply",
+       "the object in its model frame (the world frame of its samples), mm, binary PLY with "
+       "vertex normals and colours; models/models_info.json: diameter, min_*, size_* (mm)"},
+      {"<split>/<scene_id>/rgb/<im_id>.png", "8-bit RGB"},
+      {"<split>/<scene_id>/depth/<im_id>.png",
+       "16-bit, depth along the optical axis in mm = value x depth_scale, 0 = no return"},
+      {"<split>/<scene_id>/mask/<im_id>_<gt_id>.png", "the object rendered alone, 0 or 255"},
+      {"<split>/<scene_id>/mask_visib/<im_id>_<gt_id>.png",
+       "the object's pixels in the frame, 0 or 255"},
+      {"<split>/<scene_id>/scene_camera.json, scene_gt.json, scene_gt_info.json",
+       "per im_id, as bop_toolkit writes them"}};
+  d["bop"] = {{"depth_scale", bop::kDepthScale},
+              {"obj_id", "the instance's id"},
+              {"scene_id", "the instance's id: one object, every view by every sensor"},
+              {"im_id",
+               "the sample's place among its instance's samples (sensor, distance, "
+               "azimuth), from 0"},
+              {"gt_id", "0, the one annotated object of an image"},
+              {"split",
+               std::string("the model entry's split; ") + bop::kDefaultSplit + " when it has none"},
+              {"units", "mm (models, cam_t_m2c, cam_t_w2c, depth x depth_scale)"}};
+}
+
+}  // namespace
+
+std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan,
+                                const std::string& layout) {
   json d;
   d["format"] = "kinsim-dataset-1";
   d["kinsim_version"] = KINSIM_VERSION;
@@ -301,6 +374,7 @@ std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan
                       {"object_in_camera", "object frame in the optical frame"},
                       {"azimuth", "degrees, 0 = camera on +x, counter-clockwise from above"},
                       {"distance", "metres along the floor from the camera to the object's axis"}};
+  if (layout == dataset_layout::kBopLayout) describe_bop_layout(d);
   return d.dump(1) + "\n";
 }
 
@@ -348,7 +422,7 @@ DatasetRunResult render_samples(const DatasetSpec& spec, const DatasetPlan& plan
             lines[i - range.begin] = it->second.line;
             ++kept;
           } else {
-            lines[i - range.begin] = render_sample(spec, plan, s, dir, w);
+            lines[i - range.begin] = render_sample(spec, plan, s, o, w);
             journal.append(lines[i - range.begin]);
           }
           const std::size_t d = ++done;
@@ -372,6 +446,7 @@ DatasetRunResult render_samples(const DatasetSpec& spec, const DatasetPlan& plan
   } else {
     write_file_atomic(dir / dataset_layout::kManifest, manifest);
     fs::remove_all(dir / dataset_layout::kParts);  // this manifest supersedes any parts
+    if (o.layout == dataset_layout::kBopLayout) bop::write_scene_files(dir);
   }
   journal.remove();
   result.kept = kept;
@@ -387,7 +462,11 @@ DatasetRunResult generate_dataset(const DatasetSpec& spec, const DatasetPlan& pl
   const fs::path& dir = o.out;
   std::error_code ec;
   const bool fresh = !fs::exists(dir, ec) || fs::is_empty(dir, ec);
-  prepare_folder(dir, dataset_description(spec, plan));
+  if (o.layout == dataset_layout::kBopLayout)
+    bop::check_spec(spec);
+  else if (o.layout != dataset_layout::kKinsimLayout)
+    throw std::runtime_error("unknown dataset layout '" + o.layout + "' (expected kinsim or bop)");
+  prepare_folder(dir, dataset_description(spec, plan, o.layout));
   remove_stale_temporaries(dir);  // a killed run's; a resumed folder must equal a fresh one
   try {
     return render_samples(spec, plan, o, progress);

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <string>
 
 #include "dataset/dataset_plan.hpp"
 #include "dataset/dataset_spec.hpp"
@@ -18,6 +19,8 @@ struct DatasetRunOptions {
   int num_shards = 1;
   bool sharded = false;  ///< write manifest.parts/ for a later merge, not manifest.jsonl
   int threads = 0;       ///< 0: all hardware threads; files do not depend on it
+  /// "kinsim" (PCD samples) or "bop" (the BOP layout, dataset/bop_layout.hpp)
+  std::string layout = "kinsim";
 };
 
 struct DatasetRunResult {
@@ -26,8 +29,10 @@ struct DatasetRunResult {
   std::size_t kept = 0;      ///< found on disk, checksums matching
 };
 
-/// dataset.json's text: the same for every shard and every run of the same spec and version.
-std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan);
+/// dataset.json's text: the same for every shard and every run of the same spec, version and
+/// layout. The kinsim layout's names no layout.
+std::string dataset_description(const DatasetSpec& spec, const DatasetPlan& plan,
+                                const std::string& layout = "kinsim");
 
 /// Runs the shard. Throws std::runtime_error (one line) when the folder cannot be written or
 /// holds another dataset; what was written before stays valid. `progress(done, total)` is

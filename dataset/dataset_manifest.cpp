@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/json_count.hpp"
+#include "dataset/bop_scene_files.hpp"
 #include "dataset/folder_paths.hpp"
 
 #include "common/atomic_file.hpp"
@@ -101,6 +102,54 @@ std::size_t described_samples(const fs::path& dir) {
   }
 }
 
+namespace {
+
+nlohmann::json read_description(const fs::path& dir) {
+  const fs::path file = dir / dataset_layout::kDescription;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": missing (not a kinsim dataset folder?)");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    throw std::runtime_error(file.string() + ": malformed (not JSON)");
+  }
+}
+
+/// layout_files.json as a record of files to check.
+ManifestRecord layout_files_record(const fs::path& dir) {
+  const fs::path file = dir / dataset_layout::kLayoutFiles;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": missing");
+  ManifestRecord r;
+  try {
+    const nlohmann::json index = nlohmann::json::parse(in);
+    for (const auto& f : index.at("files")) {
+      const std::string path = f.at("path").get<std::string>();
+      if (!path_inside_folder(path)) throw std::runtime_error("a path outside the dataset folder");
+      r.files.push_back(
+          {path, f.at("sha256").get<std::string>(), json_count(f.at("bytes"), "bytes")});
+    }
+  } catch (const std::exception&) {
+    throw std::runtime_error(file.string() + ": malformed");
+  }
+  return r;
+}
+
+}  // namespace
+
+std::string described_layout(const fs::path& dir) {
+  const nlohmann::json d = read_description(dir);
+  const auto it = d.find("layout");
+  if (it == d.end()) return dataset_layout::kKinsimLayout;
+  if (!it->is_string())
+    throw std::runtime_error((dir / dataset_layout::kDescription).string() + ": malformed layout");
+  return it->get<std::string>();
+}
+
+void finish_layout(const fs::path& dir) {
+  if (described_layout(dir) == dataset_layout::kBopLayout) bop::write_scene_files(dir);
+}
+
 std::size_t merge_manifest_parts(const fs::path& dir) {
   const std::size_t total = described_samples(dir);
   const fs::path parts_dir = dir / dataset_layout::kParts;
@@ -146,6 +195,7 @@ std::size_t merge_manifest_parts(const fs::path& dir) {
                              " of " + std::to_string(total) + " samples");
   write_file_atomic(dir / dataset_layout::kManifest, joined);
   fs::remove_all(parts_dir);
+  finish_layout(dir);
   return total;
 }
 
@@ -169,6 +219,15 @@ VerifyReport verify_dataset(const fs::path& dir, int threads) {
     report.files += records[i].files.size();
     for (auto& p : found[i]) report.problems.push_back(std::move(p));
     if (records[i].index < total) seen[records[i].index] = 1;
+  }
+  if (described_layout(dir) == dataset_layout::kBopLayout) {
+    try {
+      const ManifestRecord layout_files = layout_files_record(dir);
+      report.files += layout_files.files.size();
+      check_record_files(dir, layout_files, &report.problems);
+    } catch (const std::runtime_error& e) {
+      report.problems.push_back(e.what());
+    }
   }
   const auto listed = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
   if (listed != total)

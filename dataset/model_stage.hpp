@@ -52,6 +52,8 @@ class ModelStage {
   std::uint16_t walls_label() const { return walls_label_; }
   /// The room's furniture; piece k has label walls_label() + 1 + k.
   const std::vector<RoomPiece>& furniture() const { return furniture_; }
+  /// The dataset's object as the stage places it (instance kObjectLabel).
+  const WorldObject& object() const { return world_.objects().front(); }
   /// The object's axis-aligned bounds in the world (its pose is the identity).
   const Eigen::AlignedBox3d& bounds() const { return bounds_; }
 
