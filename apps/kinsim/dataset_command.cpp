@@ -15,6 +15,10 @@ void add_dataset_command(CLI::App& app) {
       "Render a labeled dataset from a spec (resumable, shardable); merge or verify one");
   cmd->add_option("spec", a->spec, "Dataset spec YAML (models, views, sensors, noise, seed)");
   cmd->add_option("--out", a->out, "Output folder (rerun on it to finish an interrupted run)");
+  cmd->add_option("--format", a->format,
+                  "Layout: kinsim (PCD samples; the default) or bop (the BOP 6D-pose benchmark's: "
+                  "PNG images and masks, scene JSON files, PLY models in mm)")
+      ->check(CLI::IsMember({"kinsim", "bop"}));
   cmd->add_option("--shard", a->shard, "This process's shard, 0..N-1");
   cmd->add_option("--num-shards", a->num_shards,
                   "Split the samples into N contiguous shards (see --merge)");

@@ -29,6 +29,7 @@ void run_generate(const DatasetOptions& a) {
   DatasetRunOptions o;
   o.out = a.out;
   o.threads = a.threads;
+  if (!a.format.empty()) o.layout = a.format;
   if ((a.shard < 0) != (a.num_shards < 0)) throw UsageError("--shard and --num-shards go together");
   if (a.num_shards >= 0) {
     if (a.num_shards < 1 || a.num_shards > 9999) throw UsageError("--num-shards must be 1..9999");
@@ -60,6 +61,10 @@ void run_dataset(const DatasetOptions& a) {
   const int modes = !a.verify.empty() + !a.merge.empty() + !a.spec.empty();
   if (modes != 1)
     throw UsageError("dataset: give SPEC.yaml --out DIR, or --merge DIR, or --verify DIR");
+  if (!a.format.empty() && a.spec.empty())
+    throw UsageError(
+        "dataset: --format goes with SPEC.yaml --out DIR (--merge and --verify read "
+        "the layout from DIR/dataset.json)");
   if (!a.verify.empty()) return run_verify(a);
   if (!a.merge.empty()) {
     const std::size_t n = merge_manifest_parts(a.merge);

@@ -35,9 +35,10 @@ struct MeshOptions {
 };
 void run_mesh(const MeshOptions& options);
 
-/// `kinsim dataset SPEC --out DIR` (or --merge, --verify): a labeled dataset.
+/// `kinsim dataset SPEC --out DIR` (or --merge, --verify): a labeled dataset, in the kinsim
+/// layout or (`format` "bop") the BOP one; an empty format is the kinsim layout.
 struct DatasetOptions {
-  std::string spec, out, verify, merge;
+  std::string spec, out, verify, merge, format;
   int shard = -1, num_shards = -1, threads = 0;
 };
 void run_dataset(const DatasetOptions& options);
