@@ -63,6 +63,9 @@ class Dataset:
             raise FileNotFoundError(description + ": missing (not a kinsim dataset folder?)")
         with builtins.open(description, encoding="utf-8") as f:
             self.info = json.load(f)
+        if self.info.get("layout", "kinsim") != "kinsim":
+            raise ValueError("%s: a dataset in the %s layout, not kinsim's (its own readers, "
+                             "e.g. bop_toolkit, read it)" % (description, self.info["layout"]))
         manifest = os.path.join(self.root, "manifest.jsonl")
         if not os.path.isfile(manifest):
             raise FileNotFoundError(

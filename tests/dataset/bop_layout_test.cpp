@@ -132,6 +132,28 @@ TEST_F(BopLayout, ScenesHoldEveryViewWithAnnotationsMatchingTheImages) {
   EXPECT_NE(v.out.find("verified 9 samples, 50 files"), std::string::npos) << v.out;
 }
 
+TEST_F(BopLayout, TheObjectBoxCoversWhatRunsOffTheImage) {
+  std::ofstream(dir_ / "near.yaml") << "views: {azimuths_deg: [0], distances: [0.7]}\n"
+                                       "models: [{generator: table, first_seed: 2}]\n";
+  const fs::path out = dir_ / "near";
+  const auto r = run_kinsim("dataset " + (dir_ / "near.yaml").string() + " --out " + out.string() +
+                            " --format bop");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json e = read_json(out / "train/000001/scene_gt_info.json")["0"][0];
+  const json in_image = png_box(kinsim::read_png(out / "train/000001/mask/000000_000000.png"));
+  const json& whole = e["bbox_obj"];
+  EXPECT_TRUE(whole[0] < 0 || whole[1] < 0 || whole[0].get<int>() + whole[2].get<int>() > 320 ||
+              whole[1].get<int>() + whole[3].get<int>() > 240)
+      << whole;
+  EXPECT_LE(whole[0], in_image[0]);
+  EXPECT_LE(whole[1], in_image[1]);
+  EXPECT_GE(whole[0].get<int>() + whole[2].get<int>(),
+            in_image[0].get<int>() + in_image[2].get<int>());
+  EXPECT_GE(whole[1].get<int>() + whole[3].get<int>(),
+            in_image[1].get<int>() + in_image[3].get<int>());
+  EXPECT_EQ(e["bbox_visib"], in_image);
+}
+
 TEST_F(BopLayout, TwoShardsMergedEqualOneRun) {
   ASSERT_EQ(generate(dir_ / "one").code, 0);
   const auto reference = folder_contents(dir_ / "one");

@@ -73,3 +73,11 @@ def test_missing_folder(tmp_path):
     with pytest.raises(FileNotFoundError) as e:
         kinsim.datasets.open(missing)
     assert str(e.value) == cli_error("dataset", "--verify", missing)
+
+
+def test_a_bop_folder_is_refused(tmp_path):
+    (tmp_path / "spec.yaml").write_text("views: {azimuths_deg: [0], distances: [1.5]}\n"
+                                        "models: [{generator: mug}]\n")
+    run_kinsim("dataset", tmp_path / "spec.yaml", "--out", tmp_path / "bop", "--format", "bop")
+    with pytest.raises(ValueError, match="in the bop layout"):
+        kinsim.datasets.open(tmp_path / "bop")
