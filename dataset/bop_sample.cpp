@@ -66,13 +66,13 @@ nlohmann::json rotation_json(const Eigen::Isometry3d& pose) {
   const Eigen::Matrix3d r = pose.rotation();
   nlohmann::json out = nlohmann::json::array();
   for (int row = 0; row < 3; ++row)
-    for (int col = 0; col < 3; ++col) out.push_back(r(row, col));
+    for (int col = 0; col < 3; ++col) out.push_back(r(row, col) + 0.0);  // no -0
   return out;
 }
 
 nlohmann::json translation_mm_json(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d t = pose.translation() * kMillimetres;
-  return {t.x(), t.y(), t.z()};
+  return {t.x() + 0.0, t.y() + 0.0, t.z() + 0.0};  // no -0
 }
 
 SampleFiles sample_files(const ImageId& id, const Frame& frame, std::uint16_t object_label,

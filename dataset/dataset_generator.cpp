@@ -282,10 +282,6 @@ bool any_sample_written(const fs::path& dir) {
   return false;
 }
 
-}  // namespace
-
-namespace {
-
 /// dataset.json's account of the BOP layout: the mapping of dataset/bop_layout.hpp.
 void describe_bop_layout(json& d) {
   d["layout"] = dataset_layout::kBopLayout;
