@@ -37,21 +37,24 @@ std::vector<std::uint8_t> to_png_mask(const std::vector<std::uint8_t>& mask) {
   return out;
 }
 
-/// bop_toolkit's calc_gt_info, from exact labels: all = the silhouette, visib = the object's
-/// pixels in the frame, valid = silhouette pixels with a depth value.
-nlohmann::json gt_info_entry(const std::vector<std::uint8_t>& all, const PixelBox& whole,
-                             const std::vector<std::uint8_t>& visib,
+/// bop_toolkit's calc_gt_info, from exact labels: all = the whole silhouette (the part off the
+/// image included), visib = the object's pixels in the frame, valid = the silhouette's pixels
+/// in the image with a depth value. The boxes are -1s when nothing is visible, as there.
+nlohmann::json gt_info_entry(const Silhouette& all, const std::vector<std::uint8_t>& visib,
                              const std::vector<std::uint16_t>& depth, int width, int height) {
-  std::size_t px_all = 0, px_valid = 0, px_visib = 0;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    px_all += all[i];
-    px_valid += all[i] && depth[i] > 0;
+  std::size_t px_valid = 0, px_visib = 0;
+  for (std::size_t i = 0; i < visib.size(); ++i) {
+    px_valid += all.mask[i] && depth[i] > 0;
     px_visib += visib[i];
   }
-  const double fraction = px_all ? static_cast<double>(px_visib) / static_cast<double>(px_all) : 0;
-  return {{"bbox_obj", box_json(whole)}, {"bbox_visib", box_json(mask_box(visib, width, height))},
-          {"px_count_all", px_all},      {"px_count_valid", px_valid},
-          {"px_count_visib", px_visib},  {"visib_fract", fraction}};
+  const double fraction =
+      all.pixels ? static_cast<double>(px_visib) / static_cast<double>(all.pixels) : 0.0;
+  return {{"bbox_obj", box_json(px_visib ? all.box : PixelBox{})},
+          {"bbox_visib", box_json(mask_box(visib, width, height))},
+          {"px_count_all", all.pixels},
+          {"px_count_valid", px_valid},
+          {"px_count_visib", px_visib},
+          {"visib_fract", fraction}};
 }
 
 }  // namespace
@@ -78,13 +81,12 @@ nlohmann::json translation_mm_json(const Eigen::Isometry3d& pose) {
 SampleFiles sample_files(const ImageId& id, const Frame& frame, std::uint16_t object_label,
                          ObjectSilhouette& silhouette, const Eigen::Isometry3d& world_from_object) {
   const int w = frame.width(), h = frame.height();
-  std::vector<std::uint8_t> all;
-  PixelBox whole;
-  silhouette.render(frame.sensor, frame.world_from_camera, all, whole);
+  Silhouette all;
+  silhouette.render(frame.sensor, frame.world_from_camera, all);
   std::vector<std::uint8_t> visib(frame.size());
   std::vector<std::uint16_t> depth(frame.size());
   for (std::size_t i = 0; i < frame.size(); ++i) {
-    visib[i] = all[i] && frame.instance_id[i] == object_label;
+    visib[i] = all.mask[i] && frame.instance_id[i] == object_label;
     depth[i] = depth_value(frame.depth[i]);
   }
   const Eigen::Isometry3d camera_from_object =
@@ -98,10 +100,10 @@ SampleFiles sample_files(const ImageId& id, const Frame& frame, std::uint16_t ob
                      {{{"cam_R_m2c", rotation_json(camera_from_object)},
                        {"cam_t_m2c", translation_mm_json(camera_from_object)},
                        {"obj_id", id.obj_id}}}},
-                    {"scene_gt_info", {gt_info_entry(all, whole, visib, depth, w, h)}}};
+                    {"scene_gt_info", {gt_info_entry(all, visib, depth, w, h)}}};
   out.files.emplace_back(rgb_path(id), png_rgb8_bytes(w, h, flat_rgb(frame.rgb).data()));
   out.files.emplace_back(depth_path(id), png_gray16_bytes(w, h, depth.data()));
-  out.files.emplace_back(mask_path(id, kGtId), png_gray8_bytes(w, h, to_png_mask(all).data()));
+  out.files.emplace_back(mask_path(id, kGtId), png_gray8_bytes(w, h, to_png_mask(all.mask).data()));
   out.files.emplace_back(mask_visib_path(id, kGtId),
                          png_gray8_bytes(w, h, to_png_mask(visib).data()));
   return out;

@@ -8,6 +8,11 @@ namespace {
 
 constexpr std::uint16_t kObject = 1;
 
+void object_pixels(const Frame& frame, std::vector<std::uint8_t>& mask) {
+  mask.resize(frame.size());
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = frame.instance_id[i] == kObject;
+}
+
 bool touches_border(const std::vector<std::uint8_t>& mask, int width, int height) {
   for (int u = 0; u < width; ++u)
     if (mask[static_cast<std::size_t>(u)] ||
@@ -54,17 +59,17 @@ ObjectSilhouette::ObjectSilhouette(const WorldObject& object) {
 }
 
 void ObjectSilhouette::render(const SensorModel& sensor, const Eigen::Isometry3d& world_from_camera,
-                              std::vector<std::uint8_t>& mask, PixelBox& box) {
+                              Silhouette& out) {
   caster_->cast(sensor, world_from_camera, frame_);
-  mask.resize(frame_.size());
-  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = frame_.instance_id[i] == kObject;
-  box = mask_box(mask, sensor.width, sensor.height);
-  if (box.empty() || !touches_border(mask, sensor.width, sensor.height)) return;
+  object_pixels(frame_, out.mask);
+  out.box = mask_box(out.mask, sensor.width, sensor.height);
+  out.pixels = static_cast<std::size_t>(std::count(out.mask.begin(), out.mask.end(), 1));
+  if (out.box.empty() || !touches_border(out.mask, sensor.width, sensor.height)) return;
   const SensorModel canvas = canvas_around(sensor);
   caster_->cast(canvas, world_from_camera, frame_);
-  std::vector<std::uint8_t> whole(frame_.size());
-  for (std::size_t i = 0; i < whole.size(); ++i) whole[i] = frame_.instance_id[i] == kObject;
-  box = mask_box(whole, canvas.width, canvas.height, sensor.width, sensor.height);
+  object_pixels(frame_, whole_);
+  out.box = mask_box(whole_, canvas.width, canvas.height, sensor.width, sensor.height);
+  out.pixels = static_cast<std::size_t>(std::count(whole_.begin(), whole_.end(), 1));
 }
 
 }  // namespace kinsim::bop

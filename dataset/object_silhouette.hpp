@@ -25,22 +25,30 @@ struct PixelBox {
 PixelBox mask_box(const std::vector<std::uint8_t>& mask, int width, int height, int x0 = 0,
                   int y0 = 0);
 
+/// The object alone in one view.
+struct Silhouette {
+  std::vector<std::uint8_t> mask;  ///< 1 = the object, row-major, the sensor's size
+  PixelBox box;                    ///< the whole silhouette's, the part off the image included
+  std::size_t pixels = 0;          ///< the whole silhouette's, the part off the image included
+};
+
 class ObjectSilhouette {
  public:
   explicit ObjectSilhouette(const WorldObject& object);
   ObjectSilhouette(const ObjectSilhouette&) = delete;
   ObjectSilhouette& operator=(const ObjectSilhouette&) = delete;
 
-  /// `mask` (1 = the object, row-major, the sensor's size) and `box`, the whole silhouette's
-  /// box: when the object runs off the image, it is cast again on a canvas three times as wide
-  /// and high around it (as bop_toolkit renders bbox_obj), so the box covers the cut part too.
+  /// When the object runs off the image, it is cast again on a canvas three times as wide and
+  /// high around it (as bop_toolkit renders bbox_obj and px_count_all), so the box and the
+  /// count cover the cut part too.
   void render(const SensorModel& sensor, const Eigen::Isometry3d& world_from_camera,
-              std::vector<std::uint8_t>& mask, PixelBox& box);
+              Silhouette& out);
 
  private:
   World world_;
   std::unique_ptr<Caster> caster_;
   Frame frame_;
+  std::vector<std::uint8_t> whole_;  ///< the canvas's mask
 };
 
 }  // namespace kinsim::bop

@@ -140,7 +140,15 @@ TEST_F(BopLayout, TheObjectBoxCoversWhatRunsOffTheImage) {
                             " --format bop");
   ASSERT_EQ(r.code, 0) << r.err;
   const json e = read_json(out / "train/000001/scene_gt_info.json")["0"][0];
-  const json in_image = png_box(kinsim::read_png(out / "train/000001/mask/000000_000000.png"));
+  const auto mask = kinsim::read_png(out / "train/000001/mask/000000_000000.png");
+  const json in_image = png_box(mask);
+  // As bop_toolkit counts it, px_count_all is the whole silhouette's, off the image too.
+  const auto in_image_pixels = static_cast<std::size_t>(
+      std::count_if(mask.samples.begin(), mask.samples.end(), [](auto v) { return v != 0; }));
+  EXPECT_GT(e["px_count_all"].get<std::size_t>(), in_image_pixels);
+  EXPECT_EQ(e["px_count_visib"], in_image_pixels);  // nothing in front of it
+  EXPECT_DOUBLE_EQ(e["visib_fract"].get<double>(),
+                   static_cast<double>(in_image_pixels) / e["px_count_all"].get<double>());
   const json& whole = e["bbox_obj"];
   EXPECT_TRUE(whole[0] < 0 || whole[1] < 0 || whole[0].get<int>() + whole[2].get<int>() > 320 ||
               whole[1].get<int>() + whole[3].get<int>() > 240)

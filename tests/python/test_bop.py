@@ -148,7 +148,7 @@ def test_models_in_mm_with_their_info(folders):
 def test_projected_models_cover_the_masks(folders):
     bop, kinsim = folders
     models = {}
-    seen = 0
+    seen = truncated = 0
     for scene, im_id, key in images():
         camera = json.loads((bop / scene / "scene_camera.json").read_text())[str(im_id)]
         gts = json.loads((bop / scene / "scene_gt.json").read_text())[str(im_id)]
@@ -177,14 +177,17 @@ def test_projected_models_cover_the_masks(folders):
         # Counts and boxes are the masks'.
         vis = visib > 0
         assert not (vis & ~m).any()
-        assert gi["px_count_all"] == m.sum()
         assert gi["px_count_visib"] == vis.sum()
         assert gi["px_count_valid"] == (m & (depth > 0)).sum()
-        assert gi["visib_fract"] == pytest.approx(vis.sum() / m.sum())
+        assert gi["visib_fract"] == pytest.approx(vis.sum() / gi["px_count_all"])
         assert gi["bbox_visib"] == box(vis)
-        b, o = box(m), gi["bbox_obj"]  # the whole silhouette's box holds the image's part
+        # bbox_obj and px_count_all are the whole silhouette's, off the image too.
+        b, o = box(m), gi["bbox_obj"]
         assert o[0] <= b[0] and o[1] <= b[1]
         assert o[0] + o[2] >= b[0] + b[2] and o[1] + o[3] >= b[1] + b[3]
+        inside = o[0] >= 0 and o[1] >= 0 and o[0] + o[2] <= w and o[1] + o[3] <= h
+        assert gi["px_count_all"] == m.sum() if inside else gi["px_count_all"] > m.sum()
+        truncated += not inside
 
         # Depth x depth_scale is the kinsim layout's depth in mm; mask_visib its object label.
         z, label = read_frame_pcd(kinsim / "samples" / (key + ".pcd"))
@@ -195,6 +198,7 @@ def test_projected_models_cover_the_masks(folders):
                                    atol=0.05 + 1e-3)
         seen += 1
     assert seen == len(MODELS) * len(AZIMUTHS) * len(DISTANCES)
+    assert 0 < truncated < seen
 
 
 def test_furniture_hides_part_of_the_object_in_the_room(folders):
@@ -204,12 +208,14 @@ def test_furniture_hides_part_of_the_object_in_the_room(folders):
     fractions = []
     for scene, im_id, key in images():
         entry = json.loads((bop / scene / "scene_gt_info.json").read_text())[str(im_id)][0]
+        mask = png(bop / scene / ("mask/%06d_000000.png" % im_id)) > 0
         if key in room:  # the kinsim layout's count of the object's pixels without the room
-            assert entry["px_count_all"] == room[key]["unoccluded_pixels"]
-            assert entry["visib_fract"] == pytest.approx(room[key]["visible_fraction"])
-            fractions.append(entry["visib_fract"])
+            assert mask.sum() == room[key]["unoccluded_pixels"]
+            fraction = entry["px_count_visib"] / mask.sum()
+            assert fraction == pytest.approx(room[key]["visible_fraction"])
+            fractions.append(fraction)
         else:
-            assert entry["visib_fract"] == 1.0
+            assert entry["px_count_visib"] == mask.sum()
     assert len(fractions) == 8 and min(fractions) < 0.9
 
 
