@@ -51,6 +51,13 @@ if(KINSIM_MARCH)
 endif()
 
 include(cmake/KinsimPcl.cmake)
+include(cmake/KinsimRosbag.cmake)
+
+# Shared modules that the kinsim command loads with dlopen only when it needs them (the PCL and
+# Open3D baselines, the ROS bag recorder): written beside the kinsim executable, installed in
+# lib/kinsim/.
+set(KINSIM_MODULE_DIR ${PROJECT_BINARY_DIR}/apps/kinsim)
+set(KINSIM_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/kinsim)
 
 add_subdirectory(common)
 add_subdirectory(render)

@@ -23,6 +23,9 @@ PACKAGES=(
   slurm-wlm munge  # the one-node Slurm cluster of the dataset job-array test
   python3-dev pybind11-dev python3-pybind11 python3-numpy  # the Python module (python/)
   python3-pytest python3-matplotlib python3-pil  # its tests (tests/python), examples/python
+  # render --layout rosbag (Debian's ROS 1 packages), and the Python reader its test checks with
+  librosbag-storage-dev libsensor-msgs-dev libtf2-msgs-dev libgeometry-msgs-dev
+  python3-rosbag python3-sensor-msgs python3-tf2-msgs python3-geometry-msgs
 )
 # The sanitizer and fuzzing builds only.
 SANITIZE_PACKAGES=(clang-14 libfuzzer-14-dev)

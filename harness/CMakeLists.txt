@@ -31,8 +31,6 @@ target_link_libraries(kinsim_harness PUBLIC kinsim::dataset kinsim::procedural k
 # beside the kinsim executable and installed in lib/kinsim/.
 list(REMOVE_ITEM KINSIM_HARNESS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bench/pcl_baseline.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/open3d_baseline.cpp)
-set(KINSIM_MODULE_DIR ${PROJECT_BINARY_DIR}/apps/kinsim)
-set(KINSIM_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/kinsim)
 target_compile_definitions(kinsim_harness PRIVATE
   KINSIM_MODULE_INSTALL_DIR="${KINSIM_MODULE_INSTALL_DIR}")
 target_link_libraries(kinsim_harness PRIVATE ${CMAKE_DL_LIBS})

@@ -46,6 +46,19 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")
 endif()
 
+# The ROS bag recorder (sequence/rosbag/) is a shared module that sequence/bag_module.cpp loads
+# with dlopen for the rosbag layout only: nothing that links kinsim::render loads ROS's libraries
+# (librospack brings the Python runtime) at start-up, and ROS's headers reach only these sources.
+# It uses render's headers, not its code, so it links no kinsim library.
+file(GLOB KINSIM_ROSBAG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sequence/rosbag/*.cpp)
+add_library(kinsim_rosbag MODULE ${KINSIM_ROSBAG_SOURCES})
+target_include_directories(kinsim_rosbag PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(kinsim_rosbag PRIVATE kinsim_ros Eigen3::Eigen kinsim_warnings)
+set_target_properties(kinsim_rosbag PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${KINSIM_MODULE_DIR})
+install(TARGETS kinsim_rosbag LIBRARY DESTINATION ${KINSIM_MODULE_INSTALL_DIR})
+set_source_files_properties(sequence/bag_module.cpp PROPERTIES COMPILE_DEFINITIONS
+  "KINSIM_MODULE_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/kinsim\";KINSIM_MODULE_BUILD_PATH=\"${KINSIM_MODULE_DIR}\"")
+
 set(objects)
 foreach(part ${KINSIM_RENDER_PARTS})
   list(APPEND objects $<TARGET_OBJECTS:${part}>)
@@ -55,7 +68,7 @@ add_library(kinsim::render ALIAS kinsim_render)
 set_target_properties(kinsim_render PROPERTIES EXPORT_NAME render OUTPUT_NAME kinsim_render
   LINKER_LANGUAGE CXX)
 target_link_libraries(kinsim_render PUBLIC kinsim::common Eigen3::Eigen
-  PRIVATE ${KINSIM_RENDER_DEPS})
+  PRIVATE ${KINSIM_RENDER_DEPS} ${CMAKE_DL_LIBS})
 install(TARGETS kinsim_render EXPORT kinsimTargets)
 # import_detail.hpp and gltf_accessor.hpp are the mesh importers' private helpers, yaml_reader.hpp
 # the YAML loaders'.

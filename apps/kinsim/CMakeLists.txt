@@ -8,6 +8,7 @@ target_link_libraries(kinsim PRIVATE kinsim_warnings kinsim::harness kinsim::dat
 if(TARGET CLI11::CLI11)
   target_link_libraries(kinsim PRIVATE CLI11::CLI11)
 endif()
-# bench core loads the baseline modules at run time: building kinsim builds them.
-add_dependencies(kinsim ${KINSIM_BASELINE_MODULES})
+# bench core loads the baseline modules at run time, render --layout rosbag the bag module:
+# building kinsim builds them.
+add_dependencies(kinsim ${KINSIM_BASELINE_MODULES} kinsim_rosbag)
 install(TARGETS kinsim)

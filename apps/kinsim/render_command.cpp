@@ -19,7 +19,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads,
                   "Threads (0 = all cores); output does not depend on it");
   cmd->add_option("--layout", args->layout,
-                  "kinsim (PCD, PNG, EXR, labels, motion) or tum (TUM RGB-D)");
+                  "kinsim (PCD, PNG, EXR, labels, motion), tum (TUM RGB-D) or rosbag (one ROS 1 "
+                  "bag, openni_launch's topics and tf)");
   cmd->add_option("--viewpoint", args->viewpoint,
                   "PCD VIEWPOINT: sensor (identity, the optical frame's own, as OpenNI) or world "
                   "(camera pose)");

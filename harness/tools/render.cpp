@@ -21,6 +21,12 @@ CastStrategy parse_strategy(const std::string& s) {
   throw UsageError("--strategy: expected instanced or flattened, got '" + s + "'");
 }
 
+OutputLayout parse_layout(const std::string& s) {
+  for (OutputLayout l : {OutputLayout::kKinsim, OutputLayout::kTum, OutputLayout::kRosbag})
+    if (s == layout_name(l)) return l;
+  throw UsageError("--layout: expected kinsim, tum or rosbag, got '" + s + "'");
+}
+
 }  // namespace
 
 void run_render(const RenderCommandOptions& a) {
@@ -28,10 +34,7 @@ void run_render(const RenderCommandOptions& a) {
   OutputOptions out;
   out.threads = a.threads;
   out.previews = !a.no_preview;
-  if (a.layout == "tum")
-    out.layout = OutputLayout::kTum;
-  else if (a.layout != "kinsim")
-    throw UsageError("--layout: expected kinsim or tum, got '" + a.layout + "'");
+  out.layout = parse_layout(a.layout);
   if (a.viewpoint == "world")
     out.viewpoint = ViewpointConvention::kWorld;
   else if (a.viewpoint != "sensor")

@@ -8,7 +8,7 @@
 
 namespace kinsim::harness {
 
-/// `kinsim render SCENE --out DIR`: the scene's frames in the kinsim or TUM layout.
+/// `kinsim render SCENE --out DIR`: the scene's frames in the kinsim, TUM or ROS bag layout.
 struct RenderCommandOptions {
   SceneOverrides scene;
   std::string out;

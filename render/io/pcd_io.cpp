@@ -10,6 +10,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/pcd_header.hpp"
+#include "render/io/pcl_rgba.hpp"
 
 namespace kinsim {
 
@@ -26,12 +27,6 @@ std::string header(const std::vector<PcdField>& fields, std::size_t width, std::
   const Eigen::Quaternionf q = Eigen::Quaterniond(viewpoint.rotation()).cast<float>();
   const float view[7] = {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()};
   return pcd_binary_header(fields, width, height, width * height, view);
-}
-
-/// PCL's rgba word: b, g, r, a in memory, i.e. a << 24 | r << 16 | g << 8 | b, alpha 255
-/// as PCL's point constructors set it.
-inline std::uint32_t pack_rgba(const Rgb8& c) {
-  return 0xff000000u | (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
 }
 
 inline char* put(char* out, const void* value, std::size_t size) {

@@ -7,21 +7,36 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/parallel.hpp"
 #include "common/atomic_file.hpp"
+#include "common/parallel.hpp"
 #include "render/io/exr_io.hpp"
 #include "render/io/pcd_io.hpp"
 #include "render/io/png_io.hpp"
 #include "render/io/preview.hpp"
 #include "render/io/sha256.hpp"
 #include "render/noise/noise_config_json.hpp"
+#include "render/sequence/depth_units.hpp"
 #include "render/sequence/manifest_json.hpp"
+#include "render/sequence/openni_frames.hpp"
+#include "render/sequence/rosbag_layout.hpp"
 
 #ifndef KINSIM_VERSION
 #define KINSIM_VERSION "0.0.0"
 #endif
 
 namespace kinsim {
+
+const char* layout_name(OutputLayout layout) {
+  switch (layout) {
+    case OutputLayout::kTum:
+      return "tum";
+    case OutputLayout::kRosbag:
+      return "rosbag";
+    case OutputLayout::kKinsim:
+      break;
+  }
+  return "kinsim";
+}
 
 std::string frame_name(int index) {
   char buf[32];
@@ -32,18 +47,6 @@ std::string frame_name(int index) {
 namespace {
 
 using nlohmann::json;
-
-/// Depth in whole millimetres, 0 = no return (OpenNI / Kinect SDK convention).
-std::vector<std::uint16_t> depth_units(const std::vector<float>& depth, double per_metre) {
-  std::vector<std::uint16_t> out(depth.size(), 0);
-  for (std::size_t i = 0; i < depth.size(); ++i) {
-    const float z = depth[i];
-    if (!std::isfinite(z)) continue;
-    const double v = std::round(z * per_metre);
-    out[i] = static_cast<std::uint16_t>(std::clamp(v, 0.0, 65535.0));
-  }
-  return out;
-}
 
 std::vector<std::uint8_t> flat_rgb(const std::vector<Rgb8>& rgb) {
   std::vector<std::uint8_t> out(rgb.size() * 3);
@@ -58,6 +61,40 @@ std::string timestamp(double t) {
   return buf;
 }
 
+/// The frames and units of every file; the same for every sequence of a layout.
+json conventions(OutputLayout layout) {
+  json c = {{"world", "right-handed, z up, metres (REP-103)"},
+            {"cloud", "optical frame: x right, y down, z forward"},
+            {"camera_pose", "optical frame in the world"}};
+  if (layout == OutputLayout::kRosbag) {
+    c["depth_image"] = "16UC1, millimetres, 0 = no return";
+    c["camera_link"] =
+        "x forward, y left, z up (REP-103); optical frames x right, y down, z forward";
+  } else {
+    c["depth_png"] = layout == OutputLayout::kTum ? "uint16, 1/5000 m, 0 = invalid"
+                                                  : "uint16, millimetres, 0 = invalid";
+  }
+  return c;
+}
+
+/// What the bag holds, for readers that do not open it: file, topics, tf frames, stamps.
+json rosbag_json() {
+  using namespace openni;
+  const auto text = [](std::string_view v) { return std::string(v); };
+  return {{"file", RosbagLayout::kFile},
+          {"topics",
+           {text(kDepthImageTopic), text(kDepthInfoTopic), text(kRgbImageTopic),
+            text(kRgbInfoTopic), text(kPointsTopic), text(kTfTopic), text(kTfStaticTopic),
+            text(kClassLabelTopic), text(kInstanceLabelTopic)}},
+          {"world_frame", text(kWorldFrame)},
+          {"camera_frames",
+           {text(kCameraLink), text(kDepthFrame), text(kDepthOpticalFrame), text(kRgbFrame),
+            text(kRgbOpticalFrame)}},
+          {"stamps",
+           "header stamp = frame / fps; frame 0 is recorded at 1 ns, the earliest time "
+           "a bag holds"}};
+}
+
 }  // namespace
 
 SequenceWriter::SequenceWriter(std::filesystem::path dir, const SceneSpec& spec, const World& world,
@@ -68,7 +105,10 @@ SequenceWriter::SequenceWriter(std::filesystem::path dir, const SceneSpec& spec,
       options_(options),
       command_line_(std::move(command_line)) {
   std::filesystem::create_directories(dir_);
+  if (options_.layout == OutputLayout::kRosbag) bag_ = std::make_unique<RosbagLayout>(dir_, world_);
 }
+
+SequenceWriter::~SequenceWriter() = default;
 
 void SequenceWriter::record(const std::string& relative) {
   const std::string hash = sha256_file(dir_ / relative);
@@ -84,6 +124,8 @@ void SequenceWriter::write_index(const std::string& relative, const std::string&
 void SequenceWriter::write(const Frame& frame) {
   if (options_.layout == OutputLayout::kTum)
     write_tum(frame);
+  else if (bag_)
+    bag_->write(frame);  // one file, written in frame order: nothing to spread over threads
   else
     write_kinsim(frame);
   frames_.push_back({frame.index, frame.time, frame.world_from_camera, frame.objects});
@@ -165,29 +207,32 @@ void SequenceWriter::write_tum(const Frame& f) {
   run_all(jobs, options_.threads);
 }
 
+void SequenceWriter::finish_tum() {
+  std::string rgb = "# color images\n# file: '" + spec_.file + "'\n# timestamp filename\n";
+  std::string depth = "# depth maps\n# file: '" + spec_.file + "'\n# timestamp filename\n";
+  std::string gt =
+      "# ground truth trajectory\n# file: '" + spec_.file + "'\n# timestamp tx ty tz qx qy qz qw\n";
+  for (const FrameRecord& r : frames_) {
+    const std::string ts = timestamp(r.time);
+    rgb += ts + " rgb/" + ts + ".png\n";
+    depth += ts + " depth/" + ts + ".png\n";
+    const Eigen::Quaterniond q(r.camera.rotation());
+    const Eigen::Vector3d t = r.camera.translation();
+    char line[256];
+    std::snprintf(line, sizeof line, "%s %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", ts.c_str(), t.x(),
+                  t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+    gt += line;
+  }
+  write_index("rgb.txt", rgb);
+  write_index("depth.txt", depth);
+  write_index("groundtruth.txt", gt);
+}
+
 void SequenceWriter::finish() {
   std::sort(frames_.begin(), frames_.end(),
             [](const FrameRecord& a, const FrameRecord& b) { return a.index < b.index; });
-  if (options_.layout == OutputLayout::kTum) {
-    std::string rgb = "# color images\n# file: '" + spec_.file + "'\n# timestamp filename\n";
-    std::string depth = "# depth maps\n# file: '" + spec_.file + "'\n# timestamp filename\n";
-    std::string gt = "# ground truth trajectory\n# file: '" + spec_.file +
-                     "'\n# timestamp tx ty tz qx qy qz qw\n";
-    for (const FrameRecord& r : frames_) {
-      const std::string ts = timestamp(r.time);
-      rgb += ts + " rgb/" + ts + ".png\n";
-      depth += ts + " depth/" + ts + ".png\n";
-      const Eigen::Quaterniond q(r.camera.rotation());
-      const Eigen::Vector3d t = r.camera.translation();
-      char line[256];
-      std::snprintf(line, sizeof line, "%s %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n", ts.c_str(), t.x(),
-                    t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
-      gt += line;
-    }
-    write_index("rgb.txt", rgb);
-    write_index("depth.txt", depth);
-    write_index("groundtruth.txt", gt);
-  }
+  if (options_.layout == OutputLayout::kTum) finish_tum();
+  if (bag_) record(bag_->finish());
 
   const SensorModel& s = spec_.sensor;
   json m;
@@ -197,14 +242,10 @@ void SequenceWriter::finish() {
   m["seed"] = spec_.seed;
   m["fps"] = spec_.fps;
   m["noise"] = noise_config_json(spec_.noise);
-  m["layout"] = options_.layout == OutputLayout::kTum ? "tum" : "kinsim";
+  m["layout"] = layout_name(options_.layout);
   m["pcd_viewpoint"] = options_.viewpoint == ViewpointConvention::kWorld ? "world" : "sensor";
-  m["conventions"] = {
-      {"world", "right-handed, z up, metres (REP-103)"},
-      {"cloud", "optical frame: x right, y down, z forward"},
-      {"depth_png", options_.layout == OutputLayout::kTum ? "uint16, 1/5000 m, 0 = invalid"
-                                                          : "uint16, millimetres, 0 = invalid"},
-      {"camera_pose", "optical frame in the world"}};
+  m["conventions"] = conventions(options_.layout);
+  if (bag_) m["rosbag"] = rosbag_json();
   m["sensor"] = sensor_json(s);
   json classes = json::array();
   for (std::size_t c = 0; c < world_.classes().size(); ++c)

@@ -1,0 +1,65 @@
+#include "render/sequence/rosbag_layout.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "render/sequence/bag_recorder.hpp"
+#include "render/sequence/openni_frames.hpp"
+
+namespace kinsim {
+
+namespace {
+
+/// Throws for the first object whose name cannot be its frame in the bag's tf tree.
+void check_frame_names(const World& world) {
+  for (const WorldObject& o : world.objects()) {
+    const std::string problem = tf_frame_problem(o.name);
+    if (!problem.empty())
+      throw std::runtime_error("--layout rosbag: object '" + o.name + "': " + problem);
+  }
+}
+
+}  // namespace
+
+template <class Step>
+auto RosbagLayout::naming_the_bag(Step step) const {
+  try {
+    return step();
+  } catch (const std::exception& e) {
+    // rosbag's messages name the temporary; the user knows the bag by its final name.
+    throw std::runtime_error(file_.target().string() + ": " + e.what());
+  }
+}
+
+std::string tf_frame_problem(const std::string& name) {
+  if (name.empty()) return "a tf frame needs a name";
+  if (std::find(openni::kReservedFrames.begin(), openni::kReservedFrames.end(), name) !=
+      openni::kReservedFrames.end())
+    return "its name is one of the camera's tf frames; rename the object";
+  // tf2 strips a leading slash and the ROS name rules allow no white space.
+  if (name.front() == '/') return "a tf frame id may not start with '/'";
+  if (std::any_of(name.begin(), name.end(), [](unsigned char c) { return c <= ' ' || c == 127; }))
+    return "a tf frame id may not hold white space or control characters";
+  return "";
+}
+
+RosbagLayout::RosbagLayout(const std::filesystem::path& dir, const World& world)
+    : file_(dir / kFile) {
+  check_frame_names(world);
+  const OpenBagRecorder open = load_bag_module();  // its errors say what is missing, and where
+  recorder_.reset(naming_the_bag([&] { return open(file_.temp_path().c_str()); }));
+}
+
+RosbagLayout::~RosbagLayout() = default;
+
+void RosbagLayout::write(const Frame& frame) {
+  naming_the_bag([&] { recorder_->write(frame); });
+}
+
+std::string RosbagLayout::finish() {
+  naming_the_bag([&] { recorder_->close(); });
+  file_.commit();
+  return kFile;
+}
+
+}  // namespace kinsim
