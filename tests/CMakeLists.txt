@@ -22,7 +22,7 @@ endfunction()
 # mesh and io tests link only their own stage, so each stage builds and tests alone.
 kinsim_test_folder(kinsim_mesh_tests mesh kinsim_render_mesh)
 kinsim_test_folder(kinsim_io_tests io kinsim_render_io kinsim_render_mesh kinsim::procedural)
-kinsim_test_folder(kinsim_render_tests render kinsim::render embree)
+kinsim_test_folder(kinsim_render_tests render kinsim::render embree nlohmann_json::nlohmann_json)
 if(TARGET kinsim_render_tests)
   add_dependencies(kinsim_render_tests kinsim_rosbag)  # the rosbag layout loads it
 endif()

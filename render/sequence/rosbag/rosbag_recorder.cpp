@@ -32,8 +32,9 @@ class RosbagRecorder final : public BagRecorder {
   void write(const Frame& frame) override {
     const ros::Time at = record_time(ros::Time(frame.time));
     if (!camera_frames_written_) {
-      // Latched once, as tf2's static_transform_publisher does for openni_launch.
-      put(openni::kTfStaticTopic, at, ros_messages::camera_frames(ros::Time(frame.time)));
+      // Once, latched, as tf2's static_transform_publisher sends them for openni_launch.
+      const tf2_msgs::TFMessage tf = ros_messages::camera_frames(ros::Time(frame.time));
+      bag_.write(std::string(openni::kTfStaticTopic), at, tf, latched_connection(tf));
       camera_frames_written_ = true;
     }
     write_depth_camera(frame, at);
@@ -44,6 +45,19 @@ class RosbagRecorder final : public BagRecorder {
   void close() override { bag_.close(); }
 
  private:
+  /// The connection header `rosbag record` stores for a latched topic: `rosbag play` then
+  /// latches it too, so subscribers that start late still get the message.
+  template <class Message>
+  static boost::shared_ptr<ros::M_string> latched_connection(const Message& message) {
+    auto header = boost::make_shared<ros::M_string>();
+    (*header)["type"] = ros::message_traits::datatype(message);
+    (*header)["md5sum"] = ros::message_traits::md5sum(message);
+    (*header)["message_definition"] = ros::message_traits::definition(message);
+    (*header)["callerid"] = "/kinsim";
+    (*header)["latching"] = "1";
+    return header;
+  }
+
   template <class Message>
   void put(std::string_view topic, const ros::Time& at, const Message& message) {
     bag_.write(std::string(topic), at, message);
