@@ -56,8 +56,13 @@ target_include_directories(kinsim_rosbag PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(kinsim_rosbag PRIVATE kinsim_ros Eigen3::Eigen kinsim_warnings)
 set_target_properties(kinsim_rosbag PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${KINSIM_MODULE_DIR})
 install(TARGETS kinsim_rosbag LIBRARY DESTINATION ${KINSIM_MODULE_INSTALL_DIR})
-set_source_files_properties(sequence/bag_module.cpp PROPERTIES COMPILE_DEFINITIONS
-  "KINSIM_MODULE_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/kinsim\";KINSIM_MODULE_BUILD_PATH=\"${KINSIM_MODULE_DIR}\"")
+# Where bag_module.cpp looks for it: the prefix's lib/kinsim relative to the executable, the
+# install folder and the build folder.
+foreach(definition "KINSIM_MODULE_INSTALL_DIR=\"${KINSIM_MODULE_INSTALL_DIR}\""
+    "KINSIM_MODULE_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/kinsim\""
+    "KINSIM_MODULE_BUILD_PATH=\"${KINSIM_MODULE_DIR}\"")
+  set_property(SOURCE sequence/bag_module.cpp APPEND PROPERTY COMPILE_DEFINITIONS ${definition})
+endforeach()
 
 set(objects)
 foreach(part ${KINSIM_RENDER_PARTS})

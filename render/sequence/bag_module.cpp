@@ -14,15 +14,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Where kinsim_rosbag.so may be: an explicit folder first, then beside the kinsim executable
-/// (build tree and install alike), then the folders CMake wrote it to, for programs other than
-/// kinsim (tests, the Python module) that link the library.
+/// Where kinsim_rosbag.so may be: an explicit folder first, then beside the running executable
+/// (the build tree's kinsim) and in its prefix's lib/kinsim (an installed kinsim, wherever the
+/// prefix was moved), then the folders CMake put it in, for other programs that link the
+/// library (tests, the Python module).
 std::vector<fs::path> module_dirs() {
   std::vector<fs::path> dirs;
   if (const char* env = std::getenv("KINSIM_MODULE_DIR"); env && *env) dirs.emplace_back(env);
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back(exe.parent_path());
+  if (!ec) {
+    dirs.push_back(exe.parent_path());
+    dirs.push_back(exe.parent_path().parent_path() / KINSIM_MODULE_INSTALL_DIR);
+  }
   dirs.emplace_back(KINSIM_MODULE_INSTALL_PATH);
   dirs.emplace_back(KINSIM_MODULE_BUILD_PATH);
   return dirs;

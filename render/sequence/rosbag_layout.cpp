@@ -10,13 +10,15 @@ namespace kinsim {
 
 namespace {
 
-/// Throws for the first object whose name cannot be its frame in the bag's tf tree.
-void check_frame_names(const World& world) {
+/// The module's entry point, once every object's name is known to make a good tf frame; throws
+/// for the first that does not, or when the module cannot be loaded (saying what is missing).
+OpenBagRecorder checked_module(const World& world) {
   for (const WorldObject& o : world.objects()) {
     const std::string problem = tf_frame_problem(o.name);
     if (!problem.empty())
       throw std::runtime_error("--layout rosbag: object '" + o.name + "': " + problem);
   }
+  return load_bag_module();
 }
 
 }  // namespace
@@ -44,10 +46,8 @@ std::string tf_frame_problem(const std::string& name) {
 }
 
 RosbagLayout::RosbagLayout(const std::filesystem::path& dir, const World& world)
-    : file_(dir / kFile) {
-  check_frame_names(world);
-  const OpenBagRecorder open = load_bag_module();  // its errors say what is missing, and where
-  recorder_.reset(naming_the_bag([&] { return open(file_.temp_path().c_str()); }));
+    : open_(checked_module(world)), file_(dir / kFile) {
+  recorder_.reset(naming_the_bag([&] { return open_(file_.temp_path().c_str()); }));
 }
 
 RosbagLayout::~RosbagLayout() = default;

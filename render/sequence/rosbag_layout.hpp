@@ -20,7 +20,7 @@ class RosbagLayout {
   static constexpr const char* kFile = "sequence.bag";
 
   /// Checks that every object's name can be its tf frame and loads the bag module; throws
-  /// std::runtime_error before the bag is created when either fails.
+  /// std::runtime_error before anything is created (DIR included) when either fails.
   RosbagLayout(const std::filesystem::path& dir, const World& world);
   ~RosbagLayout();
   RosbagLayout(const RosbagLayout&) = delete;
@@ -36,8 +36,9 @@ class RosbagLayout {
   template <class Step>
   auto naming_the_bag(Step step) const;
 
+  // In this order: the checks before the temporary exists, the bag closed before it goes.
+  BagRecorder* (*open_)(const char* file);
   AtomicWrite file_;
-  // Declared after file_: destroyed first, so the bag is closed before its temporary goes.
   std::unique_ptr<BagRecorder> recorder_;
 };
 

@@ -104,8 +104,9 @@ SequenceWriter::SequenceWriter(std::filesystem::path dir, const SceneSpec& spec,
       world_(world),
       options_(options),
       command_line_(std::move(command_line)) {
-  std::filesystem::create_directories(dir_);
+  // First: a scene the layout cannot take leaves no folder behind.
   if (options_.layout == OutputLayout::kRosbag) bag_ = std::make_unique<RosbagLayout>(dir_, world_);
+  std::filesystem::create_directories(dir_);
 }
 
 SequenceWriter::~SequenceWriter() = default;

@@ -246,4 +246,4 @@ def test_bad_layout_and_frame_names_are_one_line_errors(tmp_path):
     out = tmp_path / "clash"
     message = cli_error("render", scene, "--layout", "rosbag", "--out", out)
     assert "object 'world'" in message and "tf frame" in message
-    assert not (out / "sequence.bag").exists()
+    assert not out.exists()

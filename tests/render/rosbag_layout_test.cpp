@@ -129,7 +129,7 @@ TEST_F(RosbagLayoutTest, AnObjectNamedAfterACameraFrameFailsBeforeAnyFileIsWritt
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("object 'camera_link'"), std::string::npos) << e.what();
   }
-  EXPECT_TRUE(fs::is_empty(dir_ / "bad"));
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
 TEST_F(RosbagLayoutTest, ASequenceThatStopsEarlyLeavesNoBag) {
