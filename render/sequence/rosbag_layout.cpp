@@ -37,7 +37,7 @@ std::string tf_frame_problem(const std::string& name) {
   if (name.empty()) return "a tf frame needs a name";
   if (std::find(openni::kReservedFrames.begin(), openni::kReservedFrames.end(), name) !=
       openni::kReservedFrames.end())
-    return "its name is one of the camera's tf frames; rename the object";
+    return "its name is a tf frame the bag gives the world or the camera; rename the object";
   // tf2 strips a leading slash and the ROS name rules allow no white space.
   if (name.front() == '/') return "a tf frame id may not start with '/'";
   if (std::any_of(name.begin(), name.end(), [](unsigned char c) { return c <= ' ' || c == 127; }))

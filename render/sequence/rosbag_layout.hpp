@@ -10,10 +10,9 @@
 #include "common/atomic_file.hpp"
 #include "render/frame/frame.hpp"
 #include "render/scene/world.hpp"
+#include "render/sequence/bag_recorder.hpp"
 
 namespace kinsim {
-
-class BagRecorder;
 
 class RosbagLayout {
  public:
@@ -37,7 +36,7 @@ class RosbagLayout {
   auto naming_the_bag(Step step) const;
 
   // In this order: the checks before the temporary exists, the bag closed before it goes.
-  BagRecorder* (*open_)(const char* file);
+  OpenBagRecorder open_;
   AtomicWrite file_;
   std::unique_ptr<BagRecorder> recorder_;
 };

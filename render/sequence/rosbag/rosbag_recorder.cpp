@@ -4,7 +4,6 @@
 #include <rosbag/bag.h>
 
 #include <algorithm>
-#include <stdexcept>
 #include <string>
 
 #include "render/sequence/bag_recorder.hpp"
