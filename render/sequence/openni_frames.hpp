@@ -19,9 +19,9 @@ inline constexpr std::string_view kDepthOpticalFrame = "camera_depth_optical_fra
 inline constexpr std::string_view kRgbFrame = "camera_rgb_frame";
 inline constexpr std::string_view kRgbOpticalFrame = "camera_rgb_optical_frame";
 
-/// Every frame id the layout gives the world and the camera; no scene object may take one.
-inline constexpr std::array<std::string_view, 6> kReservedFrames = {
-    kWorldFrame, kCameraLink, kDepthFrame, kDepthOpticalFrame, kRgbFrame, kRgbOpticalFrame};
+/// The camera's frames; with kWorldFrame the ids no scene object may take.
+inline constexpr std::array<std::string_view, 5> kCameraFrames = {
+    kCameraLink, kDepthFrame, kDepthOpticalFrame, kRgbFrame, kRgbOpticalFrame};
 
 inline constexpr std::string_view kDepthImageTopic = "/camera/depth/image_raw";
 inline constexpr std::string_view kDepthInfoTopic = "/camera/depth/camera_info";
@@ -32,6 +32,9 @@ inline constexpr std::string_view kTfTopic = "/tf";
 inline constexpr std::string_view kTfStaticTopic = "/tf_static";
 inline constexpr std::string_view kClassLabelTopic = "/kinsim/labels/class";
 inline constexpr std::string_view kInstanceLabelTopic = "/kinsim/labels/instance";
+inline constexpr std::array<std::string_view, 9> kTopics = {
+    kDepthImageTopic, kDepthInfoTopic, kRgbImageTopic,   kRgbInfoTopic,      kPointsTopic,
+    kTfTopic,         kTfStaticTopic,  kClassLabelTopic, kInstanceLabelTopic};
 
 /// The optical frame (z forward, x right, y down) in the camera's body frame (REP-103: x
 /// forward, y left, z up): optical x is body -y, optical y is body -z, optical z is body x.

@@ -35,8 +35,8 @@ auto RosbagLayout::naming_the_bag(Step step) const {
 
 std::string tf_frame_problem(const std::string& name) {
   if (name.empty()) return "a tf frame needs a name";
-  if (std::find(openni::kReservedFrames.begin(), openni::kReservedFrames.end(), name) !=
-      openni::kReservedFrames.end())
+  const auto& camera = openni::kCameraFrames;
+  if (name == openni::kWorldFrame || std::find(camera.begin(), camera.end(), name) != camera.end())
     return "its name is a tf frame the bag gives the world or the camera; rename the object";
   // tf2 strips a leading slash and the ROS name rules allow no white space.
   if (name.front() == '/') return "a tf frame id may not start with '/'";

@@ -79,17 +79,13 @@ json conventions(OutputLayout layout) {
 
 /// What the bag holds, for readers that do not open it: file, topics, tf frames, stamps.
 json rosbag_json() {
-  using namespace openni;
-  const auto text = [](std::string_view v) { return std::string(v); };
+  const auto texts = [](const auto& names) {
+    return std::vector<std::string>(names.begin(), names.end());
+  };
   return {{"file", RosbagLayout::kFile},
-          {"topics",
-           {text(kDepthImageTopic), text(kDepthInfoTopic), text(kRgbImageTopic),
-            text(kRgbInfoTopic), text(kPointsTopic), text(kTfTopic), text(kTfStaticTopic),
-            text(kClassLabelTopic), text(kInstanceLabelTopic)}},
-          {"world_frame", text(kWorldFrame)},
-          {"camera_frames",
-           {text(kCameraLink), text(kDepthFrame), text(kDepthOpticalFrame), text(kRgbFrame),
-            text(kRgbOpticalFrame)}},
+          {"topics", texts(openni::kTopics)},
+          {"world_frame", std::string(openni::kWorldFrame)},
+          {"camera_frames", texts(openni::kCameraFrames)},
           {"stamps",
            "header stamp = frame / fps; frame 0 is recorded at 1 ns, the earliest time "
            "a bag holds"}};
