@@ -21,7 +21,7 @@ sensor: kinect-qvga
 fps: %d
 frames: %d
 seed: 5
-noise: kinect-fast
+noise: kinect
 camera:
   trajectory:
     - {t: 0.0, position: [0, 0, 1], look_at: [3, 0, 1]}

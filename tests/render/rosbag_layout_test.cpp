@@ -26,13 +26,14 @@ using testing::read_json;
 using testing::slurp;
 
 // Small and fast: QVGA, three frames, a moving ball before a wall, a camera that turns (so the
-// bag's poses differ per frame), per-pixel noise (so the thread count could matter, and must not).
+// bag's poses differ per frame), the structured-light noise (so the thread count could matter,
+// and must not).
 const char* kScene = R"(
 sensor: kinect-qvga
 fps: 15
 frames: 3
 seed: 3
-noise: kinect-fast
+noise: kinect
 camera:
   trajectory:
     - {t: 0.0, position: [0, 0, 1], look_at: [3, 0, 1]}
