@@ -13,10 +13,12 @@ inline double round_positive(double x) {
   return double(std::int64_t(x + 0.5));
 }
 
-/// floor(x) for |x| < 2^31.
+/// floor(x) for |x| < 2^31; 0 for NaN (a select, so loops still vectorize: converting NaN to
+/// int is undefined).
 inline int floor_int(float x) {
-  const int i = int(x);
-  return i - (x < float(i));
+  const float finite = x == x ? x : 0.0f;
+  const int i = int(finite);
+  return i - (finite < float(i));
 }
 
 /// Nearest integer of x for |x| < 2^31, halves rounded up.
