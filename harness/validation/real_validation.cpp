@@ -393,8 +393,9 @@ FrameVerdicts frame_verdicts(const std::vector<BandComparison>& bands) {
   for (std::size_t k = 0; k < lags.size(); ++k) v.acf_row_difference[k] = median(acf[k]);
   v.sigma = v.sigma_median_deviation <= 0.2 && v.sigma_worst_deviation <= 0.4;
   v.angle = v.angle_ratio_median >= 0.75 && v.angle_ratio_median <= 1.33;
+  // A lag no real band is wide enough for has nothing to match (its median is NaN).
   v.acf = std::all_of(v.acf_row_difference.begin(), v.acf_row_difference.end(),
-                      [](double d) { return d <= 0.15; });
+                      [](double d) { return std::isnan(d) || d <= 0.15; });
   v.spacing = v.spacing_failures == 0;
   return v;
 }

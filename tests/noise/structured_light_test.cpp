@@ -181,6 +181,62 @@ TEST(StructuredLight, ShadowBesideAStepEdgeKeepsItsBaselineWidth) {
   EXPECT_NEAR(widths[widths.size() / 2], 580.0 * 0.075 * (1 / 1.0 - 1 / 1.5), 1.0);
 }
 
+/// Fraction of the pixels valid in both frames whose depth differs, over `region` (the pixels
+/// whose ground truth lies nearer than `nearer_than`, or all).
+double changed_fraction(const Frame& a, const Frame& b, float nearer_than = 1e9f) {
+  int n = 0, changed = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!valid(a.depth[i]) || !valid(b.depth[i]) || !(a.gt_depth[i] < nearer_than)) continue;
+    ++n;
+    changed += a.depth[i] != b.depth[i];
+  }
+  return n > 0 ? double(changed) / n : 1.0;
+}
+
+TEST(StructuredLight, SpeckleStaysWithTheSurfaceWhileNothingMoves) {
+  // Speckle is fixed by the surface and the optics: with the sensor noise off, a static scene
+  // gives the same depth in every frame; with it on, only part of the pixels flicker.
+  NoiseConfig c = structured_light();
+  c.ir.read_noise = c.ir.shot_noise = 0;
+  const std::string yaml = scene(kClutter, "kinect-vga");
+  const Frame f0 = render(yaml, c, 0), f1 = render(yaml, c, 1);
+  EXPECT_TRUE(same_bytes(f0.depth.data(), f1.depth.data(), f0.size() * sizeof(float)));
+  const Frame n0 = render(yaml, structured_light(), 0), n1 = render(yaml, structured_light(), 1);
+  const double flicker = changed_fraction(n0, n1);
+  EXPECT_GT(flicker, 0.0);
+  EXPECT_LT(flicker, 0.35);
+  // Another seed is another realization of the speckle.
+  std::string reseeded = yaml;
+  reseeded.replace(reseeded.find("seed: 3"), 7, "seed: 4");
+  EXPECT_GT(changed_fraction(f0, render(reseeded, c, 0)), 0.05);
+}
+
+TEST(StructuredLight, SpeckleOfAMovingObjectChangesWithItsPose) {
+  // A ball rolling sideways in front of a static wall: the wall keeps its pattern, the ball's
+  // pixels (in both frames) see new speckle, so far more of them change depth.
+  NoiseConfig c = structured_light();
+  c.ir.read_noise = c.ir.shot_noise = 0;
+  const std::string yaml =
+      "sensor: kinect-vga\nseed: 3\nfps: 30\nframes: 2\n" + std::string(kCamera) +
+      "objects:\n"
+      "  - {name: wall, shape: {type: plane, size: [9, 9]}, pose: {position: [2.5, 0, 0], "
+      "rotation_deg: [0, 90, 0]}}\n"
+      "  - name: ball\n    shape: {type: sphere, radius: 0.3}\n    trajectory:\n"
+      "      - {t: 0.0, position: [1.5, 0.0, 0]}\n      - {t: 1.0, position: [1.5, 0.01, 0]}\n";
+  const Frame f0 = render(yaml, c, 0), f1 = render(yaml, c, 1);
+  EXPECT_GT(changed_fraction(f0, f1, 2.4f), 0.05);
+  // The wall, away from the ball's edge and shadow: unchanged.
+  int n = 0, changed = 0;
+  for (std::size_t i = 0; i < f0.size(); ++i) {
+    const int u = int(i % std::size_t(f0.width()));
+    if (u > 60 || !valid(f0.depth[i]) || !valid(f1.depth[i])) continue;
+    ++n;
+    changed += f0.depth[i] != f1.depth[i];
+  }
+  ASSERT_GT(n, 10000);
+  EXPECT_EQ(changed, 0);
+}
+
 TEST(StructuredLight, ByteIdenticalForOneAndTwoThreads) {
   for (const char* sensor : {"kinect-vga", "kinect-qvga"}) {
     SCOPED_TRACE(sensor);
