@@ -116,10 +116,12 @@ double row_autocorrelation(const Frame& f, int lag) {
 }
 
 TEST(StructuredLight, NeighboursShareTheirErrorOverTheWindow) {
-  // Far enough that the IR noise, not the lattice, makes the error; no device distortion, so
-  // what correlates is the window alone: strongly at 1 px, little beyond the 9 px window.
+  // A finer lattice than the Kinect's 1/8 px, so the IR noise, not the rounding, makes the
+  // error (the matcher's own error is below 1/8 px); no device distortion, so what correlates
+  // is the window alone: strongly at 1 px, little beyond the 9 px window.
   NoiseConfig c = structured_light();
   c.distortion.enabled = false;
+  c.quantization.steps_per_px = 64;
   const Frame f = render(scene(plane(2.5, 30), "kinect-vga"), c);
   const double r1 = row_autocorrelation(f, 1), r16 = row_autocorrelation(f, 16);
   EXPECT_GT(r1, 0.6);
