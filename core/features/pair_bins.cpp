@@ -123,7 +123,7 @@ template <PairHistogram kHistogram, SourceChoice kChoice>
       code = b1 | (11 + b2) << 8 | (22 + b3) << 16;
     code = code | undecided;
     /// A NaN normal makes f1 NaN whichever point is the source.
-    code = near1 | near2 | near3 | !(f1 == f1) ? kNeedsExactPath : code;
+    code = (near1 | near2 | near3 | !(f1 == f1)) ? kNeedsExactPath : code;
     code = v_norm == 0.0f ? no_feature : code;
     code = f4 == 0.0f ? kNoFeature : code;
     codes[j] = code;

@@ -56,7 +56,9 @@ struct MotionOptions {
   float baseline = 0.075f;
   int shadow_margin_px = 4;
   /// KTH Algorithm 1's first clean-up: a moving pixel with fewer moving 8-neighbours is noise.
-  int min_neighbours = 4;
+  /// 5 rather than 4: on the default sequence (seeds 1-5) the worst pair's precision rises from
+  /// 0.968 to 0.975 on kinect-white and from 0.90 to 0.93 on kinect, recall falls by 0.4-1%.
+  int min_neighbours = 5;
   /// The second: 8-connected regions with fewer pixels are dropped.
   int min_region_pixels = 40;
   int threads = 0;  ///< 0: all cores; results do not depend on it

@@ -132,20 +132,24 @@ TEST(MotionDetection, OverlapOfAFlatPatchNeedsTheNormalTest) {
   // The patch slides by 10 px; where it overlaps itself its depth is unchanged.
   const OrganizedCloud a = frame(30, 40, 30), b = frame(40, 40, 30);
   NormalCloud na = facing(a), nb = facing(b);
-  MotionResult r = MotionDetector().detect(a, na, b, nb);
+  // KTH's clean-up of 4 neighbours, so the counts below are the regions' whole shapes.
+  MotionOptions four;
+  four.min_neighbours = 4;
+  MotionDetector detector(four);
+  MotionResult r = detector.detect(a, na, b, nb);
   constexpr std::size_t kStrip = 8 * 28 - 4;  // a 10 x 30 strip less its ring and corners
   EXPECT_EQ(r.moving_pixels, 2 * kStrip);
   // Now the patch also turns by 30 deg: its overlap moves too.
   const Eigen::Vector3f turned(std::sin(0.5236f), 0.0f, -std::cos(0.5236f));
   for (int v = 40; v < 70; ++v)
     for (int u = 40; u < 70; ++u) nb.normals[std::size_t(v) * W + u] = turned;
-  r = MotionDetector().detect(a, na, b, nb);
+  r = detector.detect(a, na, b, nb);
   // Every overlap pixel: no neighbour a pixel away shows the same depth with the same normal.
   EXPECT_EQ(count(r, MotionFlags::kMovedHere | MotionFlags::kMovedAway), 20u * 30u);
   // Untrusted normals (a curvature above the bound) do not count.
   for (int v = 40; v < 70; ++v)
     for (int u = 40; u < 70; ++u) nb.curvature[std::size_t(v) * W + u] = 0.5f;
-  r = MotionDetector().detect(a, na, b, nb);
+  r = detector.detect(a, na, b, nb);
   EXPECT_EQ(r.moving_pixels, 2 * kStrip);
 }
 
