@@ -1,5 +1,6 @@
 /// kinsim dataset: a spec to a folder of labeled samples, resumable and splittable into shards;
-/// --merge joins the shards' manifests, --verify re-checks every file.
+/// --merge joins the shards' manifests, --verify re-checks every file, --browse writes a page to
+/// look through it.
 
 #include <memory>
 
@@ -12,7 +13,7 @@ void add_dataset_command(CLI::App& app) {
   auto a = std::make_shared<DatasetOptions>();
   CLI::App* cmd = app.add_subcommand(
       "dataset",
-      "Render a labeled dataset from a spec (resumable, shardable); merge or verify one");
+      "Render a labeled dataset from a spec (resumable, shardable); merge, verify or browse one");
   cmd->add_option("spec", a->spec, "Dataset spec YAML (models, views, sensors, noise, seed)");
   cmd->add_option("--out", a->out, "Output folder (rerun on it to finish an interrupted run)");
   cmd->add_option("--format", a->format,
@@ -27,6 +28,10 @@ void add_dataset_command(CLI::App& app) {
                   "Join DIR's shard manifests into manifest.jsonl once every shard has finished");
   cmd->add_option("--verify", a->verify,
                   "Re-check every file of DIR against its SHA-256; one line per bad file");
+  cmd->add_option("--browse", a->browse,
+                  "Write DIR/index.html: a static page of every sample's depth, label and RGB "
+                  "thumbnails (DIR/browse/), filters by class, split and sensor, metadata on "
+                  "click");
   cmd->callback([a] { run_dataset(*a); });
 }
 

@@ -1,5 +1,6 @@
 /// kinsim dataset: a spec to a folder of labeled samples, resumable and splittable into shards;
-/// --merge joins the shards' manifests, --verify re-checks every file.
+/// --merge joins the shards' manifests, --verify re-checks every file, --browse writes a page to
+/// look through it.
 
 #include <cstdio>
 #include <memory>
@@ -7,6 +8,7 @@
 #include "dataset/dataset_generator.hpp"
 #include "dataset/dataset_manifest.hpp"
 #include "harness/progress.hpp"
+#include "harness/tools/dataset_browser.hpp"
 #include "harness/tools/scene_tools.hpp"
 #include "harness/usage.hpp"
 
@@ -22,6 +24,13 @@ void run_verify(const DatasetOptions& a) {
                      std::to_string(r.samples) + " samples");
   std::printf("verified %zu samples, %zu files in %s: all match their SHA-256\n", r.samples,
               r.files, a.verify.c_str());
+}
+
+void run_browse(const DatasetOptions& a) {
+  const BrowseResult r = write_dataset_browser(a.browse, a.threads);
+  std::printf("wrote %s/index.html: %zu samples", a.browse.c_str(), r.samples);
+  if (r.without_pictures) std::printf(", %zu without pictures", r.without_pictures);
+  std::printf(" (thumbnails in %s/browse/)\n", a.browse.c_str());
 }
 
 void run_generate(const DatasetOptions& a) {
@@ -58,14 +67,16 @@ void run_generate(const DatasetOptions& a) {
 }  // namespace
 
 void run_dataset(const DatasetOptions& a) {
-  const int modes = !a.verify.empty() + !a.merge.empty() + !a.spec.empty();
+  const int modes = !a.verify.empty() + !a.merge.empty() + !a.spec.empty() + !a.browse.empty();
   if (modes != 1)
-    throw UsageError("dataset: give SPEC.yaml --out DIR, or --merge DIR, or --verify DIR");
+    throw UsageError(
+        "dataset: give SPEC.yaml --out DIR, or --merge DIR, or --verify DIR, or --browse DIR");
   if (!a.format.empty() && a.spec.empty())
     throw UsageError(
-        "dataset: --format goes with SPEC.yaml --out DIR (--merge and --verify read "
-        "the layout from DIR/dataset.json)");
+        "dataset: --format goes with SPEC.yaml --out DIR (--merge, --verify and --browse "
+        "read the layout from DIR/dataset.json)");
   if (!a.verify.empty()) return run_verify(a);
+  if (!a.browse.empty()) return run_browse(a);
   if (!a.merge.empty()) {
     const std::size_t n = merge_manifest_parts(a.merge);
     std::printf("merged the shard manifests of %s: %zu samples in manifest.jsonl\n",

@@ -38,7 +38,7 @@ void run_mesh(const MeshOptions& options);
 /// `kinsim dataset SPEC --out DIR` (or --merge, --verify): a labeled dataset, in the kinsim
 /// layout or (`format` "bop") the BOP one; an empty format is the kinsim layout.
 struct DatasetOptions {
-  std::string spec, out, verify, merge, format;
+  std::string spec, out, verify, merge, format, browse;
   int shard = -1, num_shards = -1, threads = 0;
 };
 void run_dataset(const DatasetOptions& options);

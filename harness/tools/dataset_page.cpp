@@ -1,0 +1,128 @@
+#include "harness/tools/dataset_page.hpp"
+
+#include "harness/pictures/svg_plot.hpp"
+#include "harness/tools/script_json.hpp"
+
+namespace kinsim::harness {
+
+namespace {
+
+constexpr const char* kStyle = R"css(
+body{font-family:sans-serif;margin:0;color:#222;background:#fafafa}
+header{position:sticky;top:0;background:#fff;border-bottom:1px solid #ccc;padding:8px 16px;z-index:1}
+h1{font-size:1.2em;margin:0 0 4px 0}
+header p{margin:0 0 6px 0;color:#555}
+label{margin-right:14px}
+main{display:flex;align-items:flex-start}
+#grid{flex:1;display:flex;flex-wrap:wrap;gap:8px;padding:12px}
+.sample{background:#fff;border:1px solid #ccc;border-radius:4px;padding:4px;cursor:pointer}
+.sample.selected{border-color:#c40;box-shadow:0 0 0 2px #c40}
+.sample img{display:inline-block;width:160px;height:120px;object-fit:contain;background:#000;margin-right:2px}
+.sample .caption{font-size:12px;padding-top:2px}
+[hidden]{display:none!important}
+aside{position:sticky;top:80px;width:420px;max-height:calc(100vh - 100px);overflow:auto;margin:12px;background:#fff;border:1px solid #ccc;padding:8px}
+pre{font-size:12px;margin:0;white-space:pre-wrap;word-break:break-all}
+)css";
+
+constexpr const char* kScript = R"js(
+"use strict";
+const data = JSON.parse(document.getElementById("dataset").textContent);
+const facets = ["class", "split", "sensor"];
+const grid = document.getElementById("grid");
+const details = document.getElementById("details");
+const count = document.getElementById("count");
+const cards = [];
+let selected = null;
+
+function relativeUrl(path) {
+  return path.split("/").map(encodeURIComponent).join("/");
+}
+
+function fillSelect(facet) {
+  const select = document.getElementById("filter-" + facet);
+  const values = [...new Set(data.samples.map(s => String(s[facet])))].sort();
+  for (const value of ["", ...values]) {
+    const option = document.createElement("option");
+    option.value = value;
+    option.textContent = value === "" ? "all" : value;
+    select.appendChild(option);
+  }
+  select.addEventListener("change", applyFilters);
+  return select;
+}
+
+function showDetails(sample, card) {
+  if (selected) selected.classList.remove("selected");
+  selected = card;
+  card.classList.add("selected");
+  details.textContent = JSON.stringify(sample.record, null, 2);
+}
+
+function makeCard(sample) {
+  const card = document.createElement("div");
+  card.className = "sample";
+  for (const picture of sample.pictures) {
+    const img = document.createElement("img");
+    img.src = relativeUrl(picture.path);
+    img.alt = picture.what;
+    img.title = picture.what;
+    img.loading = "lazy";
+    card.appendChild(img);
+  }
+  const caption = document.createElement("div");
+  caption.className = "caption";
+  caption.textContent = sample.key + " (" + sample.class + ", " + sample.split + ")";
+  card.appendChild(caption);
+  card.addEventListener("click", () => showDetails(sample, card));
+  return card;
+}
+
+const selects = facets.map(fillSelect);
+
+function applyFilters() {
+  let shown = 0;
+  cards.forEach((card, i) => {
+    const sample = data.samples[i];
+    const keep = facets.every((f, k) => selects[k].value === "" ||
+                                        String(sample[f]) === selects[k].value);
+    card.hidden = !keep;
+    if (keep) shown++;
+  });
+  count.textContent = shown + " of " + data.samples.length + " samples";
+}
+
+document.title = data.title;
+document.getElementById("title").textContent = data.title;
+document.getElementById("summary").textContent = data.summary;
+for (const sample of data.samples) {
+  const card = makeCard(sample);
+  cards.push(card);
+  grid.appendChild(card);
+}
+applyFilters();
+)js";
+
+}  // namespace
+
+std::string dataset_page_html(const nlohmann::json& data) {
+  std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>";
+  html += xml_escape(data.value("title", std::string("dataset")));
+  html += "</title>\n<style>";
+  html += kStyle;
+  html += "</style></head><body>\n<header><h1 id=\"title\"></h1><p id=\"summary\"></p>\n";
+  for (const char* facet : {"class", "split", "sensor"})
+    html +=
+        std::string("<label>") + facet + " <select id=\"filter-" + facet + "\"></select></label>";
+  html +=
+      "<span id=\"count\"></span></header>\n<main><div id=\"grid\"></div>\n"
+      "<aside><pre id=\"details\">Click a sample to see its manifest entry.</pre></aside></main>\n"
+      "<noscript>The browser shows samples with JavaScript.</noscript>\n"
+      "<script type=\"application/json\" id=\"dataset\">";
+  html += json_for_script(data);
+  html += "</script>\n<script>";
+  html += kScript;
+  html += "</script>\n</body></html>\n";
+  return html;
+}
+
+}  // namespace kinsim::harness

@@ -1,0 +1,25 @@
+#pragma once
+/// Small pictures of a dataset sample for the browser page: its depth through the colour map,
+/// its labels in distinct colours and its RGB, each about 160 px wide.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "render/sensor/sensor_model.hpp"
+
+namespace kinsim::harness {
+
+struct Thumbnail {
+  std::string what;  ///< "depth", "labels" or "rgb"
+  std::string path;  ///< relative to the dataset folder
+};
+
+/// Reads the organized frame `frame_pcd` (a path relative to `root`, as the manifest lists it)
+/// and writes root/browse/<its path without .pcd>.{depth,labels,rgb}.png; depth is coloured
+/// over `sensor`'s range. Throws std::runtime_error naming the file when it cannot be read.
+std::vector<Thumbnail> write_sample_thumbnails(const std::filesystem::path& root,
+                                               const std::string& frame_pcd,
+                                               const SensorModel& sensor);
+
+}  // namespace kinsim::harness
