@@ -26,6 +26,8 @@ PACKAGES=(
   # render --layout rosbag (Debian's ROS 1 packages), and the Python reader its test checks with
   librosbag-storage-dev libsensor-msgs-dev libtf2-msgs-dev libgeometry-msgs-dev
   python3-rosbag python3-sensor-msgs python3-tf2-msgs python3-geometry-msgs
+  # the tests that open dataset --browse's index.html and bench all's report.html headless
+  chromium fonts-dejavu-core
 )
 # The sanitizer and fuzzing builds only.
 SANITIZE_PACKAGES=(clang-14 libfuzzer-14-dev)

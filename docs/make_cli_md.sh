@@ -88,8 +88,9 @@ T
     dataset) cat <<'T' ;;
 Renders a labeled dataset from a spec that lists models and how to look at them. Resumable
 (rerunning the same command keeps every finished sample), sharded (`--shard I --num-shards N`,
-then `--merge DIR`) and verified (`--verify DIR` re-hashes every file); see
-[datasets.md](datasets.md).
+then `--merge DIR`) and verified (`--verify DIR` re-hashes every file); `--browse DIR` writes
+`DIR/index.html`, a static page of the samples' thumbnails with filters and each sample's
+manifest entry; see [datasets.md](datasets.md).
 T
     motion) cat <<'T' ;;
 Reads two organized PCD files of a static sensor (e.g. `cloud/N.pcd` of `kinsim render`) and
@@ -168,7 +169,7 @@ kinsim mesh GENERATOR OUT.glb|.gltf|.obj|.ply [--seed S]
             (GENERATOR: chair|table|bookshelf|plane|corner|edge|cylinder|sphere|cone|torus|
              mug|bowl|box|can|bottle|ball|funnel|ring)
 kinsim dataset SPEC.yaml --out DIR [--shard I --num-shards N] [--threads N]
-kinsim dataset --merge DIR | --verify DIR
+kinsim dataset --merge DIR | --verify DIR | --browse DIR
 kinsim bench render|core|motion|pipeline [--scene SCENE] [--sensor kinect-vga|kinect-qvga]
              [--threads N] [--frames N] [--json FILE]
 kinsim bench core [--cloud FRAME.pcd] [--radii R,...] [--sections S,...] [--repeat N]

@@ -17,10 +17,10 @@ main{display:flex;align-items:flex-start}
 #grid{flex:1;display:flex;flex-wrap:wrap;gap:8px;padding:12px}
 .sample{background:#fff;border:1px solid #ccc;border-radius:4px;padding:4px;cursor:pointer}
 .sample.selected{border-color:#c40;box-shadow:0 0 0 2px #c40}
-.sample img{display:inline-block;width:160px;height:120px;object-fit:contain;background:#000;margin-right:2px}
+.sample img{display:inline-block;width:128px;height:96px;object-fit:contain;background:#000;margin-right:2px}
 .sample .caption{font-size:12px;padding-top:2px}
 [hidden]{display:none!important}
-aside{position:sticky;top:80px;width:420px;max-height:calc(100vh - 100px);overflow:auto;margin:12px;background:#fff;border:1px solid #ccc;padding:8px}
+aside{position:sticky;top:80px;width:360px;max-height:calc(100vh - 100px);overflow:auto;margin:12px;background:#fff;border:1px solid #ccc;padding:8px}
 pre{font-size:12px;margin:0;white-space:pre-wrap;word-break:break-all}
 )css";
 
