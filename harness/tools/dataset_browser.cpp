@@ -32,10 +32,9 @@ json read_description(const fs::path& dir) {
   if (d.is_discarded() || !d.is_object() ||
       d.value("format", std::string()).rfind("kinsim-dataset", 0) != 0)
     throw UsageError(file.string() + ": not a kinsim dataset description");
-  if (d.value("layout", std::string("kinsim")) != "kinsim")
-    throw UsageError(dir.string() + ": a dataset in the " + d["layout"].get<std::string>() +
-                     " layout; --browse shows kinsim's own layout (bop_toolkit's "
-                     "vis_gt_poses.py draws BOP folders)");
+  const std::string layout = d.value("layout", std::string("kinsim"));
+  if (layout != "kinsim" && layout != "bop")
+    throw UsageError(file.string() + ": layout \"" + layout + "\" is not one --browse shows");
   return d;
 }
 
@@ -71,20 +70,49 @@ std::map<std::string, SensorModel> sensor_ranges(const json& description) {
   return out;
 }
 
-/// The organized frame's path: the listed .pcd that is not the object's cloud. Only a plain
-/// relative path inside the folder is taken, so a manifest can never send a write elsewhere.
-std::string frame_file(const json& record) {
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+/// The first file of the record that `wanted` accepts. Only a plain relative path inside the
+/// folder is taken, so a manifest can never send a read or a write elsewhere.
+template <typename Wanted>
+std::string listed_file(const json& record, Wanted wanted) {
   for (const json& f : record.value("files", json::array())) {
     const std::string p = f.value("path", std::string());
     const fs::path path(p);
     const bool inside =
         !p.empty() && path.is_relative() &&
         std::none_of(path.begin(), path.end(), [](const fs::path& part) { return part == ".."; });
-    const bool frame = p.size() > 4 && p.compare(p.size() - 4, 4, ".pcd") == 0 &&
-                       p.find(".object.pcd") == std::string::npos;
-    if (inside && frame) return p;
+    if (inside && wanted(p)) return p;
   }
   return {};
+}
+
+std::vector<Thumbnail> kinsim_pictures(const fs::path& dir, const json& record,
+                                       const SensorModel& sensor) {
+  // The organized frame: the listed .pcd that is not the object's cloud.
+  const std::string frame = listed_file(record, [](const std::string& p) {
+    return ends_with(p, ".pcd") && !ends_with(p, ".object.pcd");
+  });
+  if (frame.empty()) throw std::runtime_error("no frame .pcd listed");
+  return write_sample_thumbnails(dir, frame, sensor);
+}
+
+std::vector<Thumbnail> bop_pictures(const fs::path& dir, const json& record,
+                                    const SensorModel& sensor) {
+  const auto in = [](const char* folder) {
+    return [folder](const std::string& p) {
+      return p.find(std::string("/") + folder + "/") != std::string::npos && ends_with(p, ".png");
+    };
+  };
+  BopSampleFiles files{listed_file(record, in("depth")), listed_file(record, in("mask_visib")),
+                       listed_file(record, in("rgb"))};
+  if (files.depth.empty()) throw std::runtime_error("no depth/ image listed");
+  double depth_scale = 0.1;  // BOP's mm per value as kinsim writes it
+  if (record.contains("bop") && record["bop"].contains("scene_camera"))
+    depth_scale = record["bop"]["scene_camera"].value("depth_scale", depth_scale);
+  return write_bop_thumbnails(dir, files, depth_scale, sensor);
 }
 
 std::string text(const json& record, const char* key) {
@@ -107,7 +135,9 @@ std::string summary(const json& description, const fs::path& dir, std::size_t sa
   for (const json& c : description.value("classes", json::array()))
     classes += (classes.empty() ? "" : ", ") + c.value("name", std::string());
   if (!classes.empty()) s += "; classes: " + classes;
-  s += "; " + text(description, "format") + ", kinsim " + text(description, "kinsim_version");
+  s += "; " + text(description, "format") + " (" +
+       description.value("layout", std::string("kinsim")) + " layout), kinsim " +
+       text(description, "kinsim_version");
   return s;
 }
 
@@ -115,6 +145,7 @@ std::string summary(const json& description, const fs::path& dir, std::size_t sa
 
 BrowseResult write_dataset_browser(const fs::path& dir, int threads) {
   const json description = read_description(dir);
+  const bool bop = description.value("layout", std::string("kinsim")) == "bop";
   const std::vector<json> records = read_manifest(dir);
   const std::map<std::string, SensorModel> sensors = sensor_ranges(description);
   std::vector<std::vector<Thumbnail>> pictures(records.size());
@@ -123,12 +154,11 @@ BrowseResult write_dataset_browser(const fs::path& dir, int threads) {
   std::mutex progress_mutex;
   long done = 0;
   parallel_for(records.size(), threads, [&](std::size_t i) {
-    const std::string frame = frame_file(records[i]);
-    const auto sensor = sensors.find(text(records[i], "sensor"));
+    const auto found = sensors.find(text(records[i], "sensor"));
+    const SensorModel sensor = found == sensors.end() ? SensorModel{} : found->second;
     try {
-      if (frame.empty()) throw std::runtime_error("no frame .pcd listed");
-      pictures[i] = write_sample_thumbnails(
-          dir, frame, sensor == sensors.end() ? SensorModel{} : sensor->second);
+      pictures[i] =
+          bop ? bop_pictures(dir, records[i], sensor) : kinsim_pictures(dir, records[i], sensor);
     } catch (const std::exception& e) {
       problems[i] = text(records[i], "key") + ": no pictures (" + e.what() + ")";
     }

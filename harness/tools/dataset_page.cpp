@@ -17,10 +17,10 @@ main{display:flex;align-items:flex-start}
 #grid{flex:1;display:flex;flex-wrap:wrap;gap:8px;padding:12px}
 .sample{background:#fff;border:1px solid #ccc;border-radius:4px;padding:4px;cursor:pointer}
 .sample.selected{border-color:#c40;box-shadow:0 0 0 2px #c40}
-.sample img{display:inline-block;width:128px;height:96px;object-fit:contain;background:#000;margin-right:2px}
+.sample img{display:inline-block;width:120px;height:90px;object-fit:contain;background:#000;margin-right:2px}
 .sample .caption{font-size:12px;padding-top:2px}
 [hidden]{display:none!important}
-aside{position:sticky;top:80px;width:360px;max-height:calc(100vh - 100px);overflow:auto;margin:12px;background:#fff;border:1px solid #ccc;padding:8px}
+aside{position:sticky;top:80px;width:330px;max-height:calc(100vh - 100px);overflow:auto;margin:12px;background:#fff;border:1px solid #ccc;padding:8px}
 pre{font-size:12px;margin:0;white-space:pre-wrap;word-break:break-all}
 )css";
 
@@ -51,11 +51,25 @@ function fillSelect(facet) {
   return select;
 }
 
+// JSON with two-space indents, but arrays of numbers (poses, cam_K) on one line.
+function pretty(value, indent) {
+  if (Array.isArray(value) && value.every(v => typeof v === "number"))
+    return "[" + value.join(", ") + "]";
+  if (value === null || typeof value !== "object") return JSON.stringify(value);
+  const inner = indent + "  ";
+  const items = Array.isArray(value)
+      ? value.map(v => inner + pretty(v, inner))
+      : Object.keys(value).map(k => inner + JSON.stringify(k) + ": " + pretty(value[k], inner));
+  if (items.length === 0) return Array.isArray(value) ? "[]" : "{}";
+  const [open, close] = Array.isArray(value) ? ["[", "]"] : ["{", "}"];
+  return open + "\n" + items.join(",\n") + "\n" + indent + close;
+}
+
 function showDetails(sample, card) {
   if (selected) selected.classList.remove("selected");
   selected = card;
   card.classList.add("selected");
-  details.textContent = JSON.stringify(sample.record, null, 2);
+  details.textContent = pretty(sample.record, "");
 }
 
 function makeCard(sample) {
@@ -73,7 +87,8 @@ function makeCard(sample) {
   caption.className = "caption";
   caption.textContent = sample.key + " (" + sample.class + ", " + sample.split + ")";
   card.appendChild(caption);
-  card.addEventListener("click", () => showDetails(sample, card));
+  // The address names the shown sample, so a link opens the page with it shown.
+  card.addEventListener("click", () => { location.hash = encodeURIComponent(sample.key); });
   return card;
 }
 
@@ -100,6 +115,16 @@ for (const sample of data.samples) {
   grid.appendChild(card);
 }
 applyFilters();
+
+function showLinkedSample() {
+  const key = decodeURIComponent(location.hash.slice(1));
+  const i = data.samples.findIndex(s => s.key === key);
+  if (i < 0) return;
+  showDetails(data.samples[i], cards[i]);
+  cards[i].scrollIntoView({block: "nearest"});
+}
+window.addEventListener("hashchange", showLinkedSample);
+showLinkedSample();
 )js";
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
 /// The dataset browser's page: one static HTML file (inline CSS and JavaScript, no server, no
 /// network) that shows every sample's thumbnails, filters them by class, split and sensor, and
-/// shows a sample's manifest entry when it is clicked.
+/// shows a sample's manifest entry when it is clicked (the address then ends in #KEY, so a link
+/// opens the page with that sample shown).
 
 #include <string>
 

@@ -37,11 +37,13 @@ void write_picture(const fs::path& file, const Picture& p) {
   write_png_rgb8(file, p.width, p.height, p.rgb.data());
 }
 
-Picture depth_thumbnail(const core::PcdCloud& c, const Grid& g, SensorModel sensor) {
+/// `depth_at(i)` (metres, i a source pixel) on the grid, through the colour map.
+template <typename DepthAt>
+Picture depth_thumbnail(DepthAt depth_at, int source_width, const Grid& g, SensorModel sensor) {
   std::vector<float> depth(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height));
   for (int y = 0; y < g.height; ++y)
     for (int x = 0; x < g.width; ++x)
-      depth[static_cast<std::size_t>(y * g.width + x)] = c.points[g.source(x, y, c.width)].z();
+      depth[static_cast<std::size_t>(y * g.width + x)] = depth_at(g.source(x, y, source_width));
   sensor.width = g.width;
   sensor.height = g.height;
   return depth_picture(depth, sensor);
@@ -83,9 +85,28 @@ std::vector<Thumbnail> write_sample_thumbnails(const fs::path& root, const std::
   const std::string stem = "browse/" + frame_pcd.substr(0, frame_pcd.size() - 4);
   const std::vector<Thumbnail> out = {
       {"depth", stem + ".depth.png"}, {"labels", stem + ".labels.png"}, {"rgb", stem + ".rgb.png"}};
-  write_picture(root / out[0].path, depth_thumbnail(cloud, grid, sensor));
+  const auto z = [&cloud](std::size_t i) { return cloud.points[i].z(); };
+  write_picture(root / out[0].path, depth_thumbnail(z, cloud.width, grid, sensor));
   write_picture(root / out[1].path, label_thumbnail(cloud, grid));
   write_picture(root / out[2].path, rgb_thumbnail(cloud, grid));
+  return out;
+}
+
+std::vector<Thumbnail> write_bop_thumbnails(const fs::path& root, const BopSampleFiles& files,
+                                            double depth_scale_mm, const SensorModel& sensor) {
+  const PngImage png = read_png(root / files.depth);
+  if (png.channels != 1) throw std::runtime_error(files.depth + ": not a one-channel depth image");
+  const Grid grid = thumbnail_grid(png.width, png.height);
+  const float metres_per_value = static_cast<float>(depth_scale_mm * 1e-3);
+  const auto depth = [&](std::size_t i) {
+    return png.samples[i] == 0 ? 0.0f : static_cast<float>(png.samples[i]) * metres_per_value;
+  };
+  std::vector<Thumbnail> out = {
+      {"depth", "browse/" + files.depth.substr(0, files.depth.size() - 4) + ".depth.png"}};
+  write_picture(root / out[0].path, depth_thumbnail(depth, png.width, grid, sensor));
+  // The mask and the RGB image are pictures already: the page shows the dataset's own files.
+  if (!files.mask_visib.empty()) out.push_back({"visible mask", files.mask_visib});
+  if (!files.rgb.empty()) out.push_back({"rgb", files.rgb});
   return out;
 }
 

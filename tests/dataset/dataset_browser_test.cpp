@@ -1,6 +1,7 @@
 /// kinsim dataset --browse: the page opens from file:// in headless Chromium with no console
-/// message, one entry per sample and its thumbnails drawn; strings from the dataset stay text;
-/// folders it cannot show are refused in one line.
+/// message, one entry per sample and its thumbnails drawn, in either layout; a link to a sample
+/// shows its manifest entry; strings from the dataset stay text; a folder that is not a dataset
+/// is refused in one line.
 
 #include <gtest/gtest.h>
 
@@ -37,6 +38,14 @@ class DatasetBrowser : public kinsim::testing::ScratchDirTest {
   fs::path spec_;
 };
 
+/// The text of the page's metadata panel.
+std::string details(const std::string& dom) {
+  const std::size_t start = dom.find("<pre id=\"details\">");
+  const std::size_t end = dom.find("</pre>", start);
+  return start == std::string::npos || end == std::string::npos ? ""
+                                                                : dom.substr(start, end - start);
+}
+
 TEST_F(DatasetBrowser, PageShowsEverySampleInChromium) {
   const fs::path set = dir_ / "set";
   auto r = run_kinsim("dataset " + spec_.string() + " --out " + set.string() + " --threads 2");
@@ -70,14 +79,40 @@ TEST_F(DatasetBrowser, AFolderThatIsNotADatasetIsRefusedInOneLine) {
   EXPECT_FALSE(fs::exists(dir_ / "index.html"));
 }
 
-TEST_F(DatasetBrowser, TheBopLayoutIsRefusedInOneLine) {
+TEST_F(DatasetBrowser, ALinkToASampleShowsItsManifestEntry) {
+  const fs::path set = dir_ / "set";
+  ASSERT_EQ(run_kinsim("dataset " + spec_.string() + " --out " + set.string()).code, 0);
+  ASSERT_EQ(run_kinsim("dataset --browse " + set.string()).code, 0);
+  if (kinsim::testing::chromium_binary().empty()) GTEST_SKIP() << "no chromium on PATH";
+  const auto shown = kinsim::testing::show_in_chromium(fs::absolute(set / "index.html"), dir_,
+                                                       "table-2%2Fkinect-qvga%2Fd2000_az090");
+  ASSERT_EQ(shown.code, 0);
+  for (const std::string& line : shown.console) ADD_FAILURE() << "console: " << line;
+  const std::string panel = details(shown.dom);
+  EXPECT_NE(panel.find("\"key\": \"table-2/kinect-qvga/d2000_az090\""), std::string::npos) << panel;
+  EXPECT_NE(panel.find("samples/table-2/kinect-qvga/d2000_az090.object.pcd"), std::string::npos);
+  EXPECT_EQ(occurrences(shown.dom, "class=\"sample selected\""), 1u);
+}
+
+TEST_F(DatasetBrowser, ABopLayoutFolderShowsItsOwnImages) {
   const fs::path set = dir_ / "bop";
   auto r = run_kinsim("dataset " + spec_.string() + " --out " + set.string() +
                       " --format bop --threads 2");
   ASSERT_EQ(r.code, 0) << r.err;
   r = run_kinsim("dataset --browse " + set.string());
-  kinsim::testing::expect_one_line_error(r, "--browse", "bop layout");
-  EXPECT_FALSE(fs::exists(set / "index.html"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(set / "browse/train/000001/depth/000001.depth.png"));
+  const std::string html = slurp(set / "index.html");
+  EXPECT_NE(html.find("\"path\":\"train/000001/rgb/000001.png\""), std::string::npos);
+  EXPECT_NE(html.find("\"path\":\"test/000002/mask_visib/000000_000000.png\""), std::string::npos);
+
+  if (kinsim::testing::chromium_binary().empty()) GTEST_SKIP() << "no chromium on PATH";
+  const auto shown = kinsim::testing::show_in_chromium(fs::absolute(set / "index.html"), dir_);
+  ASSERT_EQ(shown.code, 0);
+  for (const std::string& line : shown.console) ADD_FAILURE() << "console: " << line;
+  EXPECT_EQ(occurrences(shown.dom, "class=\"sample\""), 4u);
+  EXPECT_EQ(occurrences(shown.dom, "<img "), 12u);
+  EXPECT_GT(kinsim::testing::distinct_colours(shown.screenshot), 100u) << "a blank page";
 }
 
 }  // namespace

@@ -37,9 +37,11 @@ struct ShownPage {
   std::filesystem::path screenshot;  ///< 1200 x 900 PNG
 };
 
-/// One headless run on `page` (an absolute path), its files in `work`.
+/// One headless run on `page` (an absolute path; `fragment`, URL-encoded, after a '#'), its
+/// files in `work`.
 inline ShownPage show_in_chromium(const std::filesystem::path& page,
-                                  const std::filesystem::path& work) {
+                                  const std::filesystem::path& work,
+                                  const std::string& fragment = "") {
   ShownPage shown;
   shown.screenshot = work / "screenshot.png";
   const std::filesystem::path dom = work / "dom.html", log = work / "chromium.log";
@@ -48,7 +50,8 @@ inline ShownPage show_in_chromium(const std::filesystem::path& page,
                           " --v=0 --no-first-run --user-data-dir=" +
                           (work / "profile").string() +
                           " --window-size=1200,900 --screenshot=" + shown.screenshot.string() +
-                          " --dump-dom 'file://" + page.string() + "' >" + dom.string() + " 2>" +
+                          " --dump-dom 'file://" + page.string() +
+                          (fragment.empty() ? "" : "#" + fragment) + "' >" + dom.string() + " 2>" +
                           log.string();
   const int status = std::system(cmd.c_str());
   shown.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
