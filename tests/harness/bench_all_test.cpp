@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/headless_chromium.hpp"
 #include "tests/support/kinsim_process.hpp"
 #include "tests/support/scratch_dir.hpp"
 
@@ -48,6 +49,12 @@ TEST_F(BenchAll, QuickRunWritesBenchJsonAndReports) {
     EXPECT_NE(md.find(std::string("](") + svg + ")"), std::string::npos) << svg;
     EXPECT_TRUE(fs::exists(out / svg)) << svg;
   }
+  // This run's own report, as a reader opens it (bench_report_page_test.cpp checks it in depth).
+  if (kinsim::testing::chromium_binary().empty()) return;
+  const auto shown = kinsim::testing::show_in_chromium(fs::absolute(out / "report.html"), dir_);
+  EXPECT_EQ(shown.code, 0);
+  for (const std::string& line : shown.console) ADD_FAILURE() << "console: " << line;
+  EXPECT_GT(kinsim::testing::distinct_colours(shown.screenshot), 20u) << "a blank page";
 }
 
 }  // namespace
