@@ -14,7 +14,9 @@ h1{font-size:1.2em;margin:0 0 4px 0}
 header p{margin:0 0 6px 0;color:#555}
 label{margin-right:14px}
 main{display:flex;align-items:flex-start}
-#grid{flex:1;display:flex;flex-wrap:wrap;gap:8px;padding:12px}
+main>div{flex:1}
+#more{margin:0 12px 12px 12px}
+#grid{display:flex;flex-wrap:wrap;gap:8px;padding:12px}
 .sample{background:#fff;border:1px solid #ccc;border-radius:4px;padding:4px;cursor:pointer}
 .sample.selected{border-color:#c40;box-shadow:0 0 0 2px #c40}
 .sample img{display:inline-block;width:120px;height:90px;object-fit:contain;background:#000;margin-right:2px}
@@ -28,10 +30,16 @@ constexpr const char* kScript = R"js(
 "use strict";
 const data = JSON.parse(document.getElementById("dataset").textContent);
 const facets = ["class", "split", "sensor"];
+// Cards are made a page at a time: a large set (Caran's protocol is 35,136 samples) would
+// otherwise cost the browser tens of seconds of layout before anything shows.
+const pageSize = 300;
 const grid = document.getElementById("grid");
 const details = document.getElementById("details");
 const count = document.getElementById("count");
-const cards = [];
+const more = document.getElementById("more");
+const cards = new Map();  // sample index -> its card, made on first show
+let matching = [];        // indices of the samples the filters keep, in manifest order
+let shown = 0;            // how many of them have their card in the grid
 let selected = null;
 
 function relativeUrl(path) {
@@ -65,14 +73,8 @@ function pretty(value, indent) {
   return open + "\n" + items.join(",\n") + "\n" + indent + close;
 }
 
-function showDetails(sample, card) {
-  if (selected) selected.classList.remove("selected");
-  selected = card;
-  card.classList.add("selected");
-  details.textContent = pretty(sample.record, "");
-}
-
-function makeCard(sample) {
+function makeCard(i) {
+  const sample = data.samples[i];
   const card = document.createElement("div");
   card.className = "sample";
   for (const picture of sample.pictures) {
@@ -92,37 +94,51 @@ function makeCard(sample) {
   return card;
 }
 
+function cardOf(i) {
+  if (!cards.has(i)) cards.set(i, makeCard(i));
+  return cards.get(i);
+}
+
+function showMore() {
+  const end = Math.min(matching.length, shown + pageSize);
+  for (; shown < end; shown++) grid.appendChild(cardOf(matching[shown]));
+  count.textContent = matching.length + " of " + data.samples.length + " samples" +
+                      (shown < matching.length ? ", the first " + shown + " shown" : "");
+  more.hidden = shown >= matching.length;
+  more.textContent = "show " + Math.min(pageSize, matching.length - shown) + " more";
+}
+
 const selects = facets.map(fillSelect);
 
 function applyFilters() {
-  let shown = 0;
-  cards.forEach((card, i) => {
-    const sample = data.samples[i];
-    const keep = facets.every((f, k) => selects[k].value === "" ||
-                                        String(sample[f]) === selects[k].value);
-    card.hidden = !keep;
-    if (keep) shown++;
+  matching = [];
+  data.samples.forEach((sample, i) => {
+    if (facets.every((f, k) => selects[k].value === "" || String(sample[f]) === selects[k].value))
+      matching.push(i);
   });
-  count.textContent = shown + " of " + data.samples.length + " samples";
+  grid.replaceChildren();
+  shown = 0;
+  showMore();
 }
-
-document.title = data.title;
-document.getElementById("title").textContent = data.title;
-document.getElementById("summary").textContent = data.summary;
-for (const sample of data.samples) {
-  const card = makeCard(sample);
-  cards.push(card);
-  grid.appendChild(card);
-}
-applyFilters();
 
 function showLinkedSample() {
   const key = decodeURIComponent(location.hash.slice(1));
   const i = data.samples.findIndex(s => s.key === key);
   if (i < 0) return;
-  showDetails(data.samples[i], cards[i]);
-  cards[i].scrollIntoView({block: "nearest"});
+  // Its card is marked where it is in the grid; a sample pages further on (or filtered out)
+  // still shows its entry, without making every card before it.
+  if (selected) selected.classList.remove("selected");
+  selected = cardOf(i);
+  selected.classList.add("selected");
+  details.textContent = pretty(data.samples[i].record, "");
+  if (selected.isConnected) selected.scrollIntoView({block: "nearest"});
 }
+
+document.title = data.title;
+document.getElementById("title").textContent = data.title;
+document.getElementById("summary").textContent = data.summary;
+more.addEventListener("click", showMore);
+applyFilters();
 window.addEventListener("hashchange", showLinkedSample);
 showLinkedSample();
 )js";
@@ -139,7 +155,8 @@ std::string dataset_page_html(const nlohmann::json& data) {
     html +=
         std::string("<label>") + facet + " <select id=\"filter-" + facet + "\"></select></label>";
   html +=
-      "<span id=\"count\"></span></header>\n<main><div id=\"grid\"></div>\n"
+      "<span id=\"count\"></span></header>\n<main><div><div id=\"grid\"></div>\n"
+      "<button id=\"more\" hidden></button></div>\n"
       "<aside><pre id=\"details\">Click a sample to see its manifest entry.</pre></aside></main>\n"
       "<noscript>The browser shows samples with JavaScript.</noscript>\n"
       "<script type=\"application/json\" id=\"dataset\">";
