@@ -42,10 +42,8 @@ std::vector<json> read_manifest(const fs::path& dir) {
   const fs::path file = dir / "manifest.jsonl";
   std::ifstream in(file);
   if (!in)
-    throw UsageError(file.string() +
-                     ": missing (a sharded run: join its parts with kinsim "
-                     "dataset --merge " +
-                     dir.string() + ")");
+    throw UsageError(file.string() + ": missing (a sharded run: join its parts with " +
+                     "kinsim dataset --merge " + dir.string() + ")");
   std::vector<json> records;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
@@ -141,15 +139,15 @@ std::string summary(const json& description, const fs::path& dir, std::size_t sa
   return s;
 }
 
-}  // namespace
-
-BrowseResult write_dataset_browser(const fs::path& dir, int threads) {
-  const json description = read_description(dir);
+/// Every sample's pictures, on `threads`; a sample whose files cannot be read gets none and
+/// a line in `problems`.
+std::vector<std::vector<Thumbnail>> all_pictures(const fs::path& dir, const json& description,
+                                                 const std::vector<json>& records, int threads,
+                                                 std::vector<std::string>& problems) {
   const bool bop = description.value("layout", std::string("kinsim")) == "bop";
-  const std::vector<json> records = read_manifest(dir);
   const std::map<std::string, SensorModel> sensors = sensor_ranges(description);
   std::vector<std::vector<Thumbnail>> pictures(records.size());
-  std::vector<std::string> problems(records.size());
+  problems.assign(records.size(), "");
   Progress progress("browse", static_cast<long>(records.size()), "samples");
   std::mutex progress_mutex;
   long done = 0;
@@ -166,20 +164,38 @@ BrowseResult write_dataset_browser(const fs::path& dir, int threads) {
     progress.step(++done);
   });
   progress.finish();
-  BrowseResult result;
-  result.samples = records.size();
-  json data = {{"title", "kinsim dataset: " + text(description, "description")},
+  return pictures;
+}
+
+/// A few warnings name their samples; a folder missing thousands of frames gets a count, not a
+/// screenful.
+std::size_t warn(const std::vector<std::string>& problems) {
+  constexpr std::size_t kNamed = 10;
+  std::size_t n = 0;
+  for (const std::string& p : problems) {
+    if (p.empty()) continue;
+    if (++n <= kNamed) std::fprintf(stderr, "kinsim: warning: %s\n", p.c_str());
+  }
+  if (n > kNamed)
+    std::fprintf(stderr, "kinsim: warning: %zu more samples without pictures\n", n - kNamed);
+  return n;
+}
+
+}  // namespace
+
+BrowseResult write_dataset_browser(const fs::path& dir, int threads) {
+  const json description = read_description(dir);
+  const std::vector<json> records = read_manifest(dir);
+  std::vector<std::string> problems;
+  const auto pictures = all_pictures(dir, description, records, threads, problems);
+  const std::string name = text(description, "description");
+  json data = {{"title", "kinsim dataset: " + (name.empty() ? dir.filename().string() : name)},
                {"summary", summary(description, dir, records.size())},
                {"samples", json::array()}};
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    if (!problems[i].empty()) {
-      std::fprintf(stderr, "kinsim: warning: %s\n", problems[i].c_str());
-      ++result.without_pictures;
-    }
+  for (std::size_t i = 0; i < records.size(); ++i)
     data["samples"].push_back(page_sample(records[i], pictures[i]));
-  }
   write_file_atomic(dir / "index.html", dataset_page_html(data));
-  return result;
+  return {records.size(), warn(problems)};
 }
 
 }  // namespace kinsim::harness

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "tests/support/headless_chromium.hpp"
@@ -92,6 +93,19 @@ TEST_F(DatasetBrowser, ALinkToASampleShowsItsManifestEntry) {
   EXPECT_NE(panel.find("\"key\": \"table-2/kinect-qvga/d2000_az090\""), std::string::npos) << panel;
   EXPECT_NE(panel.find("samples/table-2/kinect-qvga/d2000_az090.object.pcd"), std::string::npos);
   EXPECT_EQ(occurrences(shown.dom, "class=\"sample selected\""), 1u);
+}
+
+TEST_F(DatasetBrowser, ASampleWhoseFrameIsGoneIsNamedAndShownWithoutPictures) {
+  const fs::path set = dir_ / "set";
+  ASSERT_EQ(run_kinsim("dataset " + spec_.string() + " --out " + set.string()).code, 0);
+  fs::remove(set / "samples/chair-1/kinect-qvga/d2000_az000.pcd");
+  const auto r = run_kinsim("dataset --browse " + set.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("warning: chair-1/kinect-qvga/d2000_az000: no pictures"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("4 samples, 1 without pictures"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(set / "browse/samples/chair-1/kinect-qvga/d2000_az000.depth.png"));
 }
 
 TEST_F(DatasetBrowser, ABopLayoutFolderShowsItsOwnImages) {
