@@ -158,7 +158,7 @@ std::string dataset_page_html(const nlohmann::json& data) {
       "<span id=\"count\"></span></header>\n<main><div><div id=\"grid\"></div>\n"
       "<button id=\"more\" hidden></button></div>\n"
       "<aside><pre id=\"details\">Click a sample to see its manifest entry.</pre></aside></main>\n"
-      "<noscript>The browser shows samples with JavaScript.</noscript>\n"
+      "<noscript>This page needs JavaScript to show the samples.</noscript>\n"
       "<script type=\"application/json\" id=\"dataset\">";
   html += json_for_script(data);
   html += "</script>\n<script>";
