@@ -5,7 +5,7 @@
 #   ./build.sh demo    build, then render (and analyse) the default scene into out/demo/
 #   ./build.sh install [PREFIX]   build, then install the libraries, CMake package, kinsim and
 #                      the Python module (PREFIX/lib/python3.X/dist-packages/kinsim)
-#   ./build.sh sanitize  build with clang, ASan and UBSan into build-sanitize/, run every test
+#   ./build.sh sanitize  build with clang, ASan and UBSan into build-sanitize/, run the tests
 #   ./build.sh fuzz [SECONDS]    build the libFuzzer targets there, run each SECONDS (default 60)
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -124,7 +124,11 @@ case "$cmd" in
     ;;
   sanitize)
     configure_sanitized
-    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" "$@"
+    # Left out: the quick benchmark (a timing run; under ASan its PCL and Open3D baselines alone
+    # take over 5 minutes, and the BenchCore tests run its code) and the installed-package check
+    # (an uninstrumented project linking the instrumented libraries).
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" \
+      -E '^BenchAll\.|^installed_package_builds_examples$' "$@"
     ;;
   fuzz)
     configure_sanitized

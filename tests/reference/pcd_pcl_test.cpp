@@ -9,12 +9,12 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/support/scratch_dir.hpp"
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <unistd.h>
+#include "tests/support/scratch_dir.hpp"
 
 #include "render/io/pcd_io.hpp"
 
@@ -282,9 +282,12 @@ TEST_F(PcdReferenceTest, EmptyPointSet) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   cloud.height = 1;  // what PCL sets once points are added; a default cloud says 0
   EXPECT_EQ(slurp(dir_ / "empty.pcd"), pcl_bytes_of(dir_ / "pcl.pcd", cloud));
-  pcl::PointCloud<pcl::PointXYZ> back;
+  // Read back as PCL's untyped cloud: pcl::fromPCLPointCloud2 binds a reference to the first
+  // point of an empty cloud (undefined behaviour that UBSan reports inside PCL 1.13).
+  pcl::PCLPointCloud2 back;
   EXPECT_EQ(pcl::io::loadPCDFile((dir_ / "empty.pcd").string(), back), 0);
-  EXPECT_TRUE(back.empty());
+  EXPECT_EQ(std::size_t(back.width) * back.height, 0u);
+  EXPECT_TRUE(back.data.empty());
 }
 
 }  // namespace
