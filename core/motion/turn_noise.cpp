@@ -45,8 +45,11 @@ TurnNoise measure_turn_noise(const Eigen::Vector3f* prev, const Eigen::Vector3f*
                              const DepthChangeThreshold::Polynomial& limit, float max_curvature,
                              const TurnNoiseOptions& options) {
   TurnHistogram histogram;
-  for (int v = 0; v < height; v += 2)
-    for (int u = 0; u < width; u += 2) {
+  // About 20000 samples whatever the resolution (every 4th pixel of every 4th row at VGA, every
+  // 2nd at QVGA): medians to a bin, at a tenth of the detector's time.
+  const int step = std::max(1, int(std::lround(std::sqrt(double(width) * height / 20000.0))));
+  for (int v = 0; v < height; v += step)
+    for (int u = 0; u < width; u += step) {
       const std::size_t i = std::size_t(v) * std::size_t(width) + std::size_t(u);
       const float zp = prev[i].z(), zc = cur[i].z();
       const float zm = std::max(zp, zc);

@@ -39,8 +39,8 @@ struct TurnNoiseOptions {
   int min_samples = 200;
 };
 
-/// Samples every second pixel of every second row whose depth stayed (within `limit`) and
-/// whose normals are both trusted (curvature <= max_curvature); per band (with at least
+/// Samples about 20000 pixels (every k-th of every k-th row) whose depth stayed (within `limit`)
+/// and whose normals are both trusted (curvature <= max_curvature); per band (with at least
 /// min_samples), the median turn. Noise does not fall with depth, so each band's yardstick is
 /// the smallest median at its depth or beyond: a band that a moving object fills takes the
 /// figure of the farther, static ones. The limit is the yardstick times the factor, at least
