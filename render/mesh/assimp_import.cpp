@@ -152,17 +152,23 @@ bool off_token(std::istream& in, std::string& token) {
 
 /// Assimp's OFF reader reserves whatever the header's counts ask for, so a corrupt count costs
 /// gigabytes before it fails, and it quietly keeps faces whose indices point past the vertices.
-/// ASCII OFF is checked first: counts against the file size (each vertex line holds at least 6
-/// bytes and each face line 8), then every face's indices against the vertex count.
+/// ASCII OFF (with or without its "OFF" line) is checked first: counts against the file size
+/// (each vertex line holds at least 6 bytes and each face line 8), then every face's indices
+/// against the vertex count.
 void check_off(const fs::path& file) {
   std::ifstream in(file);
   std::string token;
   if (!off_token(in, token)) return;
-  if (token.find("OFF") == std::string::npos || token.find("BINARY") != std::string::npos) return;
-  if (token.size() > 3 && token.compare(token.size() - 3, 3, "OFF") != 0) return;
   double vertices = 0.0, faces = 0.0;
   std::string v, f;
-  if (!off_token(in, v) || !off_token(in, f)) return;  // let assimp report it
+  if (token.find("OFF") != std::string::npos) {
+    if (token.find("BINARY") != std::string::npos) return;
+    if (token.size() > 3 && token.compare(token.size() - 3, 3, "OFF") != 0) return;
+    if (!off_token(in, v)) return;  // let assimp report it
+  } else {
+    v = token;  // assimp also reads an OFF file without its "OFF" line: counts come first
+  }
+  if (!off_token(in, f)) return;
   try {
     vertices = std::stod(v);
     faces = std::stod(f);

@@ -82,6 +82,10 @@ TEST_F(ReliabilityCli, MalformedMeshesEndInOneLine) {
          "1000000000000 'vertex'");
   expect("convert " + unprefixed("mesh/bad_index.off.seed", "e.off").string() + " " + out, 1,
          "vertex index out of range");
+  // Found by fuzzing: assimp reads an OFF file without its "OFF" line too, and reserved the
+  // 3.4e15 vertices its counts declared.
+  expect("convert " + unprefixed("mesh/off_headerless_huge.off.seed", "f.off").string() + " " + out,
+         1, "header declares 3444444444444444 vertices");
   EXPECT_FALSE(fs::exists(out));
 }
 
