@@ -42,7 +42,8 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # Only in files of row loops: with -fno-trapping-math GCC stops inlining Eigen's packet
   # functions, which the Gaussian draws (counter_rng.hpp) need.
   set_source_files_properties(noise/pixel_stages.cpp noise/lateral_resample_row.cpp
-    noise/counter_rng.cpp noise/window_links.cpp PROPERTIES COMPILE_OPTIONS
+    noise/counter_rng.cpp noise/window_links.cpp
+    noise/structured_light/block_matcher.cpp PROPERTIES COMPILE_OPTIONS
     "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")
 endif()
 

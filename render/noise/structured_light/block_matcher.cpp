@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/parallel.hpp"
+#include "common/simd.hpp"
 #include "render/noise/structured_light/ir_image.hpp"
 
 namespace kinsim {
@@ -17,8 +18,8 @@ constexpr int kTileRows = 16, kTileColumns = 64;
 /// sums[x] = in[x] + ... + in[x + length - 1] for x < count - length + 1, built from runs of
 /// 1, 2, 4, ... entries (each from two of the last): a few vectorized adds per entry for any
 /// length, each sum in a fixed order.
-void window_sums(const float* in, int count, int length, std::vector<float>& runs,
-                 std::vector<float>& sums) {
+[[gnu::always_inline]] inline void window_sums(const float* in, int count, int length,
+                                               std::vector<float>& runs, std::vector<float>& sums) {
   const auto n = std::size_t(count);
   sums.assign(n, 0.f);
   runs.assign(in, in + n);  // runs of 1
@@ -34,18 +35,21 @@ void window_sums(const float* in, int count, int length, std::vector<float>& run
   }
 }
 
-/// Mean and inverse standard deviation of every (2h+1)^2 window of a width x height image
-/// whose windows lie inside it; 0 inverse deviation where the window's deviation is below
-/// min_sd (no texture to match) or leaves the image.
+/// Mean and inverse standard deviation of the (2h+1)^2 windows of a width x height image that
+/// lie inside it, at the pixels whose row and column are multiples of `stride` (the others are
+/// not written); 0 inverse deviation where the window's deviation is below min_sd (no texture
+/// to match).
 void window_moments(const std::vector<float>& image, int width, int height, int h, double min_sd,
-                    int threads, std::vector<float>& mean, std::vector<float>& inv_sd) {
+                    int stride, int threads, std::vector<float>& mean, std::vector<float>& inv_sd) {
   const auto W = std::size_t(width);
-  mean.assign(image.size(), 0.f);
-  inv_sd.assign(image.size(), 0.f);
+  mean.resize(image.size());
+  inv_sd.resize(image.size());
   const float inv_n = 1.f / float((2 * h + 1) * (2 * h + 1));
   const float min_var = float(min_sd * min_sd);
-  parallel_for(std::size_t(std::max(0, height - 2 * h)), threads, [&](std::size_t k) {
-    const std::size_t v = k + std::size_t(h);
+  const int first = (h + stride - 1) / stride * stride;  // the first row and column read
+  const int rows = height - h > first ? (height - h - 1 - first) / stride + 1 : 0;
+  parallel_for(std::size_t(rows), threads, [&](std::size_t k) {
+    const std::size_t v = std::size_t(first) + k * std::size_t(stride);
     thread_local std::vector<float> s1, s2, runs, a, b;
     s1.assign(W, 0.f), s2.assign(W, 0.f);
     for (int j = -h; j <= h; ++j) {
@@ -54,7 +58,7 @@ void window_moments(const std::vector<float>& image, int width, int height, int 
     }
     window_sums(s1.data(), width, 2 * h + 1, runs, a);
     window_sums(s2.data(), width, 2 * h + 1, runs, b);
-    for (int u = h; u < width - h; ++u) {
+    for (int u = first; u < width - h; u += stride) {
       const float m = a[std::size_t(u - h)] * inv_n;
       const float var = b[std::size_t(u - h)] * inv_n - m * m;
       mean[v * W + std::size_t(u)] = m;
@@ -128,51 +132,55 @@ void ReferencePattern::record(const SpecklePattern& pattern, const DisparityDist
     }
   });
   gaussian_blur(image, S, height, blur_sigma_px, threads);
-  window_moments(image, S, height, window / 2, 1e-6, threads, window_mean, window_inv_sd);
+  window_moments(image, S, height, window / 2, 1e-6, 1, threads, window_mean, window_inv_sd);
 }
 
 void BlockMatcher::window_statistics(const std::vector<float>& ir, int width, int height,
-                                     int threads) const {
-  window_moments(ir, width, height, half_window(), config_.min_contrast, threads, mean_, inv_sd_);
+                                     int stride, int threads) const {
+  window_moments(ir, width, height, half_window(), config_.min_contrast, stride, threads, mean_,
+                 inv_sd_);
 }
 
 void BlockMatcher::search_ranges(const std::vector<float>& true_disparity, int width, int height,
-                                 int min_shift, int max_shift, int threads,
+                                 int min_shift, int max_shift, int stride, int threads,
                                  SearchRange& range) const {
   const auto W = std::size_t(width), N = W * std::size_t(height);
   const int h = half_window();
+  constexpr float inf = std::numeric_limits<float>::infinity();
   // Frame-sized scratch, kept between frames.
-  std::vector<float>&lo = extent_[0], &hi = extent_[1], &lo2 = extent_[2], &hi2 = extent_[3];
-  for (std::vector<float>* e : {&lo, &hi, &lo2, &hi2}) e->resize(N);
+  std::vector<float>&lo = extent_[0], &hi = extent_[1];
+  for (std::vector<float>* e : {&lo, &hi}) e->resize(N);
   for (std::size_t i = 0; i < N; ++i) {
     const float d = true_disparity[i];
-    lo[i] = std::isfinite(d) ? d : std::numeric_limits<float>::infinity();
-    hi[i] = std::isfinite(d) ? d : -std::numeric_limits<float>::infinity();
+    lo[i] = std::isfinite(d) ? d : inf;
+    hi[i] = std::isfinite(d) ? d : -inf;
   }
-  parallel_for(std::size_t(height), threads, [&](std::size_t v) {
-    row_min_max(&lo[v * W], &hi[v * W], width, h, &lo2[v * W], &hi2[v * W]);
-  });
-  // Down the columns, a row at a time so the loops run along memory.
-  parallel_for(std::size_t(height), threads, [&](std::size_t v) {
-    float* out_lo = &lo[v * W];
-    float* out_hi = &hi[v * W];
-    std::fill(out_lo, out_lo + W, std::numeric_limits<float>::infinity());
-    std::fill(out_hi, out_hi + W, -std::numeric_limits<float>::infinity());
-    for (int j = std::max(0, int(v) - h); j <= std::min(height - 1, int(v) + h); ++j) {
-      const float* in_lo = &lo2[std::size_t(j) * W];
-      const float* in_hi = &hi2[std::size_t(j) * W];
+  range.lo.resize(N);
+  range.hi.resize(N);
+  const int K = config_.search_margin_px;
+  // Each read row's window extremes: down the columns (a row at a time, so the loops run
+  // along memory), then along the row; minima and maxima are exact in any order.
+  const int rows = (height + stride - 1) / stride;
+  parallel_for(std::size_t(rows), threads, [&](std::size_t k) {
+    const int v = int(k) * stride;
+    thread_local std::vector<float> column_lo, column_hi, row_lo, row_hi;
+    column_lo.assign(W, inf), column_hi.assign(W, -inf);
+    row_lo.resize(W), row_hi.resize(W);
+    for (int j = std::max(0, v - h); j <= std::min(height - 1, v + h); ++j) {
+      const float* in_lo = &lo[std::size_t(j) * W];
+      const float* in_hi = &hi[std::size_t(j) * W];
       for (std::size_t u = 0; u < W; ++u)
-        out_lo[u] = std::min(out_lo[u], in_lo[u]), out_hi[u] = std::max(out_hi[u], in_hi[u]);
+        column_lo[u] = std::min(column_lo[u], in_lo[u]),
+        column_hi[u] = std::max(column_hi[u], in_hi[u]);
+    }
+    row_min_max(column_lo.data(), column_hi.data(), width, h, row_lo.data(), row_hi.data());
+    const std::size_t row = std::size_t(v) * W;
+    for (std::size_t u = 0; u < W; u += std::size_t(stride)) {
+      const bool some = row_lo[u] <= row_hi[u];  // a surface in the window
+      range.lo[row + u] = some ? short(std::max(min_shift, int(std::floor(row_lo[u])) - K)) : 1;
+      range.hi[row + u] = some ? short(std::min(max_shift, int(std::ceil(row_hi[u])) + K)) : 0;
     }
   });
-  range.lo.assign(N, 1);
-  range.hi.assign(N, 0);
-  const int K = config_.search_margin_px;
-  for (std::size_t i = 0; i < N; ++i) {
-    if (!(lo[i] <= hi[i])) continue;
-    range.lo[i] = short(std::max(min_shift, int(std::floor(lo[i])) - K));
-    range.hi[i] = short(std::min(max_shift, int(std::ceil(hi[i])) + K));
-  }
 }
 
 namespace {
@@ -190,28 +198,28 @@ struct MatchTile {
   int u0, v0, tw, th, ew;  ///< first column and row, width, height; ew with the margins
   int tile_lo = 0, tile_hi = 0, shifts = 0, pixels = 0;
 
-  /// The pixels the stream reads: every stride-th row and column.
-  bool read(int r, int x) const { return (v0 + r) % stride == 0 && (u0 + x) % stride == 0; }
   std::size_t pixel(int r, int x) const {
     return std::size_t(v0 + r) * std::size_t(W) + std::size_t(u0 + x);
   }
-  /// Read, with a search range and texture to match.
-  bool searched(int r, int x) const {
-    if (!read(r, x)) return false;
-    const std::size_t p = pixel(r, x);
-    return !(lo[p] > hi[p] || inv_sd[p] == 0.f);
+  /// Calls f(r, x, p) for each pixel p = pixel(r, x) the stream reads (every stride-th row and
+  /// column) that has a search range and texture to match.
+  template <typename F>
+  void for_each_searched(F&& f) const {
+    const int r0 = (stride - v0 % stride) % stride, x0 = (stride - u0 % stride) % stride;
+    for (int r = r0; r < th; r += stride)
+      for (int x = x0; x < tw; x += stride) {
+        const std::size_t p = pixel(r, x);
+        if (!(lo[p] > hi[p] || inv_sd[p] == 0.f)) f(r, x, p);
+      }
   }
 
   /// The shifts any pixel of the tile searches; false when none is.
   bool find_span() {
     tile_lo = reference.margin + 1, tile_hi = -reference.margin - 1;
-    for (int r = 0; r < th; ++r)
-      for (int x = 0; x < tw; ++x) {
-        if (!searched(r, x)) continue;
-        const std::size_t p = pixel(r, x);
-        tile_lo = std::min(tile_lo, int(lo[p]));
-        tile_hi = std::max(tile_hi, int(hi[p]));
-      }
+    for_each_searched([&](int, int, std::size_t p) {
+      tile_lo = std::min(tile_lo, int(lo[p]));
+      tile_hi = std::max(tile_hi, int(hi[p]));
+    });
     shifts = tile_hi - tile_lo + 1, pixels = tw * th;
     return tile_lo <= tile_hi;
   }
@@ -219,19 +227,18 @@ struct MatchTile {
   /// Which shifts some pixel's range holds.
   void mark_wanted(std::vector<char>& wanted) const {
     wanted.assign(std::size_t(shifts), 0);
-    for (int r = 0; r < th; ++r)
-      for (int x = 0; x < tw; ++x) {
-        if (!searched(r, x)) continue;
-        const std::size_t p = pixel(r, x);
-        for (int d = lo[p]; d <= hi[p]; ++d) wanted[std::size_t(d - tile_lo)] = 1;
-      }
+    for_each_searched([&](int, int, std::size_t p) {
+      for (int d = lo[p]; d <= hi[p]; ++d) wanted[std::size_t(d - tile_lo)] = 1;
+    });
   }
 
   /// Step 1: correlation of every pixel's window at shift `d`: products of the live and the
   /// shifted reference image, summed over the window's rows, then its columns; into row
-  /// d - tile_lo of `score`.
-  void correlate(int d, float inv_n, std::vector<float>& product, std::vector<float>& column,
-                 std::vector<float>& runs, std::vector<float>& sums, float* score) const {
+  /// d - tile_lo of `score`. The matcher's hot loops, so compiled for AVX-512, AVX2 and the
+  /// baseline (common/simd.hpp), every clone giving the same bits.
+  KINSIM_SIMD_CLONES void correlate(int d, float inv_n, std::vector<float>& product,
+                                    std::vector<float>& column, std::vector<float>& runs,
+                                    std::vector<float>& sums, float* score) const {
     const std::size_t S = std::size_t(reference.stride());
     for (int r = 0; r < th + 2 * h; ++r) {
       const std::size_t v = std::size_t(v0 - h + r);
@@ -255,7 +262,7 @@ struct MatchTile {
         const float* leave = product.data() + std::size_t(r - 1) * std::size_t(ew);
         for (int c = 0; c < ew; ++c) column[std::size_t(c)] += enter[c] - leave[c];
       }
-      if ((v0 + r) % stride != 0) continue;
+      if ((v0 + r) % stride != 0) continue;  // a row the stream does not read
       window_sums(column.data(), ew, 2 * h + 1, runs, sums);
       const std::size_t v = std::size_t(v0 + r);
       const float* m = mean.data() + v * std::size_t(W) + std::size_t(u0);
@@ -263,9 +270,15 @@ struct MatchTile {
       const std::size_t q0 = v * S + std::size_t(u0 + d + reference.margin);
       const float* ref_mean = reference.window_mean.data() + q0;
       const float* ref_inv_sd = reference.window_inv_sd.data() + q0;
-      for (int x = 0; x < tw; ++x)
+      auto score_at = [&](int x) {
         sc[r * tw + x] =
             (sums[std::size_t(x)] * inv_n - m[x] * ref_mean[x]) * sd[x] * ref_inv_sd[x];
+      };
+      if (stride == 1) {
+        for (int x = 0; x < tw; ++x) score_at(x);
+      } else {
+        for (int x = (stride - u0 % stride) % stride; x < tw; x += stride) score_at(x);
+      }
     }
   }
 
@@ -273,27 +286,24 @@ struct MatchTile {
   /// `disparity` (on the 1/steps lattice).
   void pick(const std::vector<float>& score, const MatcherConfig& config, float steps,
             std::vector<float>& disparity) const {
-    for (int r = 0; r < th; ++r)
-      for (int x = 0; x < tw; ++x) {
-        if (!searched(r, x)) continue;
-        const std::size_t p = pixel(r, x);
-        const int first = lo[p], last = hi[p];
-        auto at = [&](int d) {
-          return score[std::size_t(d - tile_lo) * std::size_t(pixels) + std::size_t(r * tw + x)];
-        };
-        int best = first;
-        for (int d = first + 1; d <= last; ++d)
-          if (at(d) > at(best)) best = d;
-        const float peak = at(best);
-        // A peak at the end of the search is no peak: the true one may lie beyond.
-        if (best == first || best == last || peak < float(config.min_score)) continue;
-        float second = -2.f;
-        for (int d = first; d <= last; ++d)
-          if (std::abs(d - best) > 1) second = std::max(second, at(d));
-        if (second >= float(config.uniqueness) * peak) continue;
-        const float offset = peak_offset(at(best - 1), peak, at(best + 1));
-        disparity[p] = std::nearbyint((float(best) + offset) * steps) / steps;
-      }
+    for_each_searched([&](int r, int x, std::size_t p) {
+      const int first = lo[p], last = hi[p];
+      auto at = [&](int d) {
+        return score[std::size_t(d - tile_lo) * std::size_t(pixels) + std::size_t(r * tw + x)];
+      };
+      int best = first;
+      for (int d = first + 1; d <= last; ++d)
+        if (at(d) > at(best)) best = d;
+      const float peak = at(best);
+      // A peak at the end of the search is no peak: the true one may lie beyond.
+      if (best == first || best == last || peak < float(config.min_score)) return;
+      float second = -2.f;
+      for (int d = first; d <= last; ++d)
+        if (std::abs(d - best) > 1) second = std::max(second, at(d));
+      if (second >= float(config.uniqueness) * peak) return;
+      const float offset = peak_offset(at(best - 1), peak, at(best + 1));
+      disparity[p] = std::nearbyint((float(best) + offset) * steps) / steps;
+    });
   }
 };
 
@@ -305,8 +315,8 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
   const int W = reference.width, H = reference.height, h = half_window();
   disparity.assign(ir.size(), kNaN);
   if (W <= 2 * h || H <= 2 * h) return;
-  window_statistics(ir, W, H, threads);
-  search_ranges(true_disparity, W, H, -reference.margin, reference.margin, threads, range_);
+  window_statistics(ir, W, H, stride, threads);
+  search_ranges(true_disparity, W, H, -reference.margin, reference.margin, stride, threads, range_);
   const int tiles_x = (W - 2 * h + kTileColumns - 1) / kTileColumns;
   const int tiles_y = (H - 2 * h + kTileRows - 1) / kTileRows;
   const float inv_n = 1.f / float((2 * h + 1) * (2 * h + 1));

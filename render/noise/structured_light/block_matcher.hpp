@@ -49,17 +49,20 @@ class BlockMatcher {
 
  private:
   struct SearchRange {
-    std::vector<short> lo, hi;  ///< per pixel, inclusive; lo > hi where nothing is searched
+    /// per pixel the stream reads, inclusive; lo > hi where nothing is searched
+    std::vector<short> lo, hi;
   };
+  /// Both at the pixels `stride` reads only.
   void search_ranges(const std::vector<float>& true_disparity, int width, int height, int min_shift,
-                     int max_shift, int threads, SearchRange& range) const;
-  void window_statistics(const std::vector<float>& ir, int width, int height, int threads) const;
+                     int max_shift, int stride, int threads, SearchRange& range) const;
+  void window_statistics(const std::vector<float>& ir, int width, int height, int stride,
+                         int threads) const;
 
   MatcherConfig config_;
   double steps_per_px_;
   mutable SearchRange range_;
   mutable std::vector<float> mean_, inv_sd_;  ///< the live image's windows
-  mutable std::vector<float> extent_[4];      ///< search_ranges' window minima and maxima
+  mutable std::vector<float> extent_[2];      ///< search_ranges' per-pixel disparity bounds
 };
 
 }  // namespace kinsim

@@ -16,24 +16,36 @@ void gaussian_blur(std::vector<float>& image, int width, int height, double sigm
   for (int j = -r; j <= r; ++j) total += std::exp(-j * j / (2 * sigma * sigma));
   for (int j = -r; j <= r; ++j)
     k[std::size_t(j + r)] = float(std::exp(-j * j / (2 * sigma * sigma)) / total);
-  std::vector<float> rows(image.size());
+  // Scratch kept between frames; the loops below reach it through `out_rows` (a worker
+  // thread has its own thread_local copy).
+  thread_local std::vector<float> rows;
+  rows.resize(image.size());
+  float* const out_rows = rows.data();
   const auto W = std::size_t(width);
   // Along rows, then along columns; each output pixel one sum in a fixed order.
   parallel_for(std::size_t(height), threads, [&](std::size_t v) {
     const float* in = image.data() + v * W;
-    float* out = rows.data() + v * W;
-    for (int u = 0; u < width; ++u) {
+    float* out = out_rows + v * W;
+    auto clamped = [&](int u) {  // near the ends: the edge pixel repeats
       float s = 0.f;
       for (int j = -r; j <= r; ++j)
         s += k[std::size_t(j + r)] * in[std::clamp(u + j, 0, width - 1)];
       out[u] = s;
+    };
+    const int inner_end = std::max(r, width - r);
+    for (int u = 0; u < std::min(r, width); ++u) clamped(u);
+    for (int u = r; u < inner_end; ++u) {  // the same sum, in the same order, without clamps
+      float s = 0.f;
+      for (int j = -r; j <= r; ++j) s += k[std::size_t(j + r)] * in[u + j];
+      out[u] = s;
     }
+    for (int u = inner_end; u < width; ++u) clamped(u);
   });
   parallel_for(std::size_t(height), threads, [&](std::size_t v) {
     float* out = image.data() + v * W;
     for (int u = 0; u < width; ++u) out[u] = 0.f;
     for (int j = -r; j <= r; ++j) {
-      const float* in = rows.data() + std::size_t(std::clamp(int(v) + j, 0, height - 1)) * W;
+      const float* in = out_rows + std::size_t(std::clamp(int(v) + j, 0, height - 1)) * W;
       const float kj = k[std::size_t(j + r)];
       for (int u = 0; u < width; ++u) out[u] += kj * in[u];
     }
