@@ -129,7 +129,9 @@ file, atomically. See [experiments.md](experiments.md#recognition-kinsim-train-c
 T
     classify) cat <<'T' ;;
 Classifies a segmented object cloud with a `kinsim train` model (`{"class", "confidence",
-"points"}`), or, given an organized frame, segments it and classifies each cluster.
+"points", "novelty", "svm_class"}`), or, given an organized frame, segments it and classifies
+each cluster; `unknown` where the cloud lies farther from every training view than new
+instances of the trained classes come (novelty > 1).
 T
     recognize) cat <<'T' ;;
 The nearest training views of a segmented object cloud: class, instance, pose and chi-square,

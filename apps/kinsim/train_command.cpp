@@ -22,6 +22,10 @@ void add_train_command(CLI::App& app) {
                   "Splits to train on (default: train when the spec has it, else all)");
   cmd->add_option("--folds", a->folds, "Cross-validation folds for C and gamma")
       ->capture_default_str();
+  cmd->add_option("--novelty-quantile", a->novelty_quantile,
+                  "Open-set limit: the quantile of held-out instances' distances to the training "
+                  "views beyond which classify says unknown")
+      ->capture_default_str();
   cmd->add_option("--threads", a->threads,
                   "Threads (0 = all cores); the model does not depend on it")
       ->check(CLI::NonNegativeNumber);

@@ -36,6 +36,7 @@ constexpr ValueRange kRanges[] = {
     {"--rounds", 1, 100},
     {"--devices", 1, 64},
     {"--folds", 2, 100},
+    {"--novelty-quantile", 0.5, 1},
     {"--sigma-factor", 0, 1e3},
     {"--step-factor", 0, 1e3},
     {"--fb", 1e-3, 1e4},

@@ -1,6 +1,8 @@
 /// `kinsim classify MODEL CLOUD.pcd`: the class of a segmented object cloud by the model's VFH
-/// SVM, as JSON on stdout. An organized full frame is segmented first (dominant plane removed,
-/// Euclidean clusters: recognition/segmentation) and each cluster classified.
+/// SVM, or `unknown` where the model's novelty gate finds it farther from every training view
+/// than new instances of the trained classes come; as JSON on stdout. An organized full frame is
+/// segmented first (dominant plane removed, Euclidean clusters: recognition/segmentation) and each
+/// cluster classified.
 
 #include <cstdio>
 #include <memory>
@@ -24,7 +26,13 @@ nlohmann::json classify_points(const recognition::VfhRecognizer& model,
   const recognition::ClassPrediction p = model.classify(s);
   std::size_t valid = 0;
   for (const Eigen::Vector3f& q : points) valid += q.allFinite();
-  return {{"class", p.class_name}, {"confidence", p.confidence}, {"points", valid}};
+  nlohmann::json out = {{"class", p.unknown ? "unknown" : p.class_name},
+                        {"confidence", p.confidence},
+                        {"points", valid}};
+  // A model with a novelty gate (kinsim train writes one) also says how far the query lies from
+  // the training views (> 1: unknown) and what the SVM alone would have named it.
+  if (p.novelty) out.update({{"novelty", *p.novelty}, {"svm_class", p.class_name}});
+  return out;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ struct TrainOptions {
   std::string spec, out, data;
   std::vector<std::string> splits;
   int threads = 0, folds = 5;
+  double novelty_quantile = 0.99;  ///< recognition/global/novelty_gate.hpp
 };
 void run_train(const TrainOptions& options);
 

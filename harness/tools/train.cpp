@@ -10,13 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.hpp"
 #include "dataset/dataset_generator.hpp"
 #include "harness/dataset_views.hpp"
 #include "harness/progress.hpp"
 #include "harness/tools/model_tools.hpp"
 #include "harness/usage.hpp"
 #include "recognition/global/vfh_recognizer.hpp"
-#include "common/atomic_file.hpp"
 
 namespace kinsim::harness {
 
@@ -69,6 +69,9 @@ void run_train(const TrainOptions& a) {
       throw UsageError(a.spec + ": " + e.what());
     }
   }();
+  // The open-set limit: how far from the training views a new instance of a trained class
+  // comes; classify calls what lies beyond it unknown.
+  model.measure_novelty_gate(a.novelty_quantile);
   write_file_atomic(a.out, model.serialize());
 
   nlohmann::json skipped = nlohmann::json::array();
@@ -87,7 +90,11 @@ void run_train(const TrainOptions& a) {
                                     {"gamma", model.svm().parameters().gamma},
                                     {"cv_folds", a.folds},
                                     {"cv_accuracy", cv.best_accuracy},
-                                    {"support_vectors", model.svm().support_vectors()}}}};
+                                    {"support_vectors", model.svm().support_vectors()}}},
+                                  {"novelty",
+                                   {{"quantile", model.novelty_gate()->quantile},
+                                    {"limit", model.novelty_gate()->limit},
+                                    {"held_out", model.novelty_gate()->held_out}}}};
   std::printf("%s\n", summary.dump(2).c_str());
 }
 

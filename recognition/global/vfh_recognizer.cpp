@@ -1,5 +1,6 @@
 #include "recognition/global/vfh_recognizer.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 
@@ -39,7 +40,19 @@ VfhRecognizer VfhRecognizer::train(VfhViewDatabase database, const ObjectVfhOpti
 
 ClassPrediction VfhRecognizer::classify(const core::VfhSignature& signature) const {
   const SvmPrediction p = svm_.predict(signature.data());
-  return {database_.classes().at(static_cast<std::size_t>(p.label)), p.confidence};
+  ClassPrediction out;
+  out.class_name = database_.classes().at(static_cast<std::size_t>(p.label));
+  out.confidence = p.confidence;
+  if (gate_) {
+    const float nearest = index_.nearest(signature.data(), 1).front().distance;
+    out.novelty = gate_->novelty(nearest);
+    out.unknown = gate_->rejects(nearest);
+  }
+  return out;
+}
+
+void VfhRecognizer::measure_novelty_gate(double quantile) {
+  gate_ = NoveltyGate::measure(database_, index_, quantile);
 }
 
 std::vector<ViewMatch> VfhRecognizer::nearest(const core::VfhSignature& signature,
@@ -72,6 +85,9 @@ std::string VfhRecognizer::serialize() const {
        {{"c", p.c}, {"gamma", p.gamma}, {"cv_accuracy", svm_.cross_validation().best_accuracy}}},
       {"sections", {{"svm", svm.size()}, {"views", records.size()}, {"features", features.size()}}},
       {"fnv1a", std::to_string(payload_checksum(payload))}};
+  if (gate_)
+    header["novelty"] = {
+        {"quantile", gate_->quantile}, {"limit", gate_->limit}, {"held_out", gate_->held_out}};
   // Written only when on, so models without smoothing keep their bytes.
   if (descriptor_.smoothing_half_angle > 0) {
     header["descriptor"]["smoothing_half_angle"] = descriptor_.smoothing_half_angle;
@@ -97,6 +113,7 @@ VfhRecognizer VfhRecognizer::deserialize(const std::string& bytes) {
   std::size_t svm_size = 0, views_size = 0, features_size = 0;
   ObjectVfhOptions descriptor;
   std::string checksum;
+  std::optional<NoveltyGate> gate;
   try {
     header = json::parse(bytes.substr(magic_end + 1, header_end - magic_end - 1));
     const json& s = header.at("sections");
@@ -116,6 +133,14 @@ VfhRecognizer VfhRecognizer::deserialize(const std::string& bytes) {
     const auto vp = d.at("viewpoint").get<std::array<float, 3>>();
     descriptor.viewpoint = Eigen::Vector3f(vp[0], vp[1], vp[2]);
     checksum = header.at("fnv1a").get<std::string>();
+    if (header.contains("novelty")) {
+      const json& n = header.at("novelty");
+      gate = NoveltyGate{n.at("quantile").get<double>(), n.at("limit").get<float>(),
+                         json_count(n.at("held_out"), "novelty.held_out")};
+      if (!(gate->limit > 0 && std::isfinite(gate->limit)) ||
+          !(gate->quantile > 0 && gate->quantile <= 1))
+        throw std::runtime_error("model header: novelty limit or quantile out of range");
+    }
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("model header: ") + e.what());
   }
@@ -142,7 +167,9 @@ VfhRecognizer VfhRecognizer::deserialize(const std::string& bytes) {
     throw std::runtime_error("model: the SVM knows " + std::to_string(svm.labels().size()) +
                              " classes, the views " + std::to_string(db.classes().size()));
   try {
-    return VfhRecognizer(std::move(db), descriptor, std::move(svm));
+    VfhRecognizer model(std::move(db), descriptor, std::move(svm));
+    model.gate_ = gate;
+    return model;
   } catch (const std::invalid_argument& e) {  // no views, or a negative or NaN feature
     throw std::runtime_error(std::string("model: ") + e.what());
   }

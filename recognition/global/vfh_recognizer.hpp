@@ -5,10 +5,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "recognition/global/chi_square_index.hpp"
+#include "recognition/global/novelty_gate.hpp"
 #include "recognition/global/object_vfh.hpp"
 #include "recognition/global/vfh_view_database.hpp"
 #include "recognition/svm/svm_classifier.hpp"
@@ -16,8 +18,12 @@
 namespace kinsim::recognition {
 
 struct ClassPrediction {
-  std::string class_name;
-  double confidence = 0;  ///< share of the SVM's one-vs-one votes for it
+  std::string class_name;  ///< the SVM's class
+  double confidence = 0;   ///< share of the SVM's one-vs-one votes for it
+  /// With a novelty gate: the nearest training view's distance over the gate's limit, and
+  /// whether that makes the query no trained class (unknown) whatever the SVM says.
+  std::optional<double> novelty;
+  bool unknown = false;
 };
 
 struct ViewMatch {
@@ -35,6 +41,10 @@ class VfhRecognizer {
                              const SvmTrainingOptions& svm = {});
 
   ClassPrediction classify(const core::VfhSignature& signature) const;
+  /// Measures the novelty gate on the training views (novelty_gate.hpp); classify() applies
+  /// it from then on, and the model file keeps it.
+  void measure_novelty_gate(double quantile = 0.99);
+  const std::optional<NoveltyGate>& novelty_gate() const { return gate_; }
   std::vector<ViewMatch> nearest(const core::VfhSignature& signature, std::size_t k) const;
 
   const VfhViewDatabase& database() const { return database_; }
@@ -57,6 +67,7 @@ class VfhRecognizer {
   ObjectVfhOptions descriptor_;
   SvmClassifier svm_;
   ChiSquareIndex index_;
+  std::optional<NoveltyGate> gate_;
 };
 
 }  // namespace kinsim::recognition

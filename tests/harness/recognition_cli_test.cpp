@@ -57,6 +57,9 @@ TEST_F(RecognitionCli, TrainClassifyRecognize) {
   const json summary = json::parse(t.out);
   EXPECT_EQ(summary.at("classes"), json({"chair", "table"}));
   EXPECT_EQ(summary.at("views").get<int>(), 16);
+  EXPECT_EQ(summary.at("novelty").at("quantile").get<double>(), 0.99);
+  EXPECT_GT(summary.at("novelty").at("limit").get<double>(), 0.0);
+  EXPECT_EQ(summary.at("novelty").at("held_out").get<int>(), 16);
   ASSERT_TRUE(fs::is_regular_file(model));
   for (const auto& e : fs::directory_iterator(dir_))  // written by rename: no temporary left
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
@@ -86,6 +89,9 @@ TEST_F(RecognitionCli, TrainClassifyRecognize) {
   EXPECT_TRUE(cls == "chair" || cls == "table") << cls;
   EXPECT_GT(cj.at("confidence").get<double>(), 0.0);
   EXPECT_LE(cj.at("confidence").get<double>(), 1.0);
+  // A training view lies on the training views: novelty 0, never unknown.
+  EXPECT_EQ(cj.at("novelty").get<double>(), 0.0);
+  EXPECT_EQ(cj.at("svm_class"), cj.at("class"));
 
   // A training view finds itself (or a bit-identical mirror twin) first, at chi-square 0.
   const Result r = kinsim("recognize " + model.string() + " " + cloud.string() + " --k 3");
@@ -150,9 +156,9 @@ TEST_F(RecognitionCli, TrainClassifyRecognize) {
   expect_one_line_failure(kinsim("recognize " + model.string() + " " + cloud.string() +
                                  " --rerank 8 --profile-share-weight 10"),
                           "needs --camera-pose");
-  expect_one_line_failure(kinsim("recognize " + model.string() + " " + cloud.string() +
-                                 " --profile-width-weight -1"),
-                          "--profile-width-weight: -1 is outside 0..1000000");
+  expect_one_line_failure(
+      kinsim("recognize " + model.string() + " " + cloud.string() + " --profile-width-weight -1"),
+      "--profile-width-weight: -1 is outside 0..1000000");
   expect_one_line_failure(kinsim("recognize " + model.string() + " " + cloud.string() + " --k 0"),
                           "--k: 0 is outside 1..100000");
   expect_one_line_failure(kinsim("recognize " + model.string() + " " + cloud.string() +

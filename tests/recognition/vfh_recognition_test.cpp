@@ -114,12 +114,12 @@ TEST(VoxelThin, KeepsOneMeanPointPerVoxel) {
   EXPECT_TRUE(thin[1].isApprox(Eigen::Vector3f(0.015f, 0, 0)));
 }
 
-VfhViewDatabase shape_database(int per_class, std::uint64_t seed) {
+VfhViewDatabase shape_database(int per_class, std::uint64_t seed, int classes = 3) {
   std::mt19937_64 rng(seed);
   const char* names[3] = {"box", "cylinder", "sphere"};
   VfhViewDatabase db;
   for (int i = 0; i < per_class; ++i)
-    for (int c = 0; c < 3; ++c) {
+    for (int c = 0; c < classes; ++c) {
       ViewRecord r;
       r.class_name = names[c];
       r.instance = std::string(names[c]) + "-" + std::to_string(i);
@@ -174,6 +174,76 @@ TEST(VfhRecognizer, SeparatesShapesRetrievesItsViewsAndRoundTrips) {
   EXPECT_THROW(VfhRecognizer::deserialize(corrupt), std::runtime_error);
   EXPECT_THROW(VfhRecognizer::deserialize(bytes.substr(0, bytes.size() - 1)), std::runtime_error);
   EXPECT_THROW(VfhRecognizer::deserialize("not a model\n"), std::runtime_error);
+}
+
+core::VfhSignature signature_of(const VfhViewDatabase& db, std::size_t i) {
+  core::VfhSignature s;
+  std::copy(db.features().row(i), db.features().row(i) + s.size(), s.begin());
+  return s;
+}
+
+TEST(NoveltyGate, IsTheQuantileOfEachViewsDistanceToOtherInstances) {
+  // Three instances, two views each: the limit comes from the nearest view of another
+  // instance, never from the view's own instance (whose views here lie closest).
+  VfhViewDatabase db;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int instance = 0; instance < 3; ++instance) {
+    core::VfhSignature base;
+    for (float& v : base) v = u(rng);
+    for (int view = 0; view < 2; ++view) {
+      core::VfhSignature s = base;
+      for (float& v : s) v += 0.01f * u(rng);
+      ViewRecord r;
+      r.class_name = instance == 2 ? "b" : "a";
+      r.instance = "i" + std::to_string(instance);
+      db.add(r, s);
+    }
+  }
+  std::vector<float> expected;
+  for (std::size_t i = 0; i < db.size(); ++i) {
+    float best = INFINITY;
+    for (std::size_t j = 0; j < db.size(); ++j)
+      if (db.records()[j].instance != db.records()[i].instance)
+        best = std::min(best, chi_square_distance(db.features().row(i), db.features().row(j),
+                                                  db.features().dims));
+    expected.push_back(best);
+  }
+  std::sort(expected.begin(), expected.end());
+  const ChiSquareIndex index(db.features());
+  const NoveltyGate all = NoveltyGate::measure(db, index, 1.0);
+  EXPECT_EQ(all.held_out, 6u);
+  EXPECT_FLOAT_EQ(all.limit, expected.back());
+  EXPECT_FLOAT_EQ(NoveltyGate::measure(db, index, 0.5).limit, expected[2]);
+  EXPECT_GT(expected.front(), 10 * chi_square_distance(db.features().row(0), db.features().row(1),
+                                                       db.features().dims));
+  EXPECT_THROW(NoveltyGate::measure(db, index, 0.0), std::invalid_argument);
+}
+
+TEST(VfhRecognizer, CallsAShapeNoTrainingViewHasUnknown) {
+  SvmTrainingOptions svm;
+  svm.log2_c = {1, 5, 9};
+  svm.log2_gamma = {-9, -5, -1};
+  svm.folds = 3;
+  VfhRecognizer recognizer = VfhRecognizer::train(shape_database(20, 1, 2), {}, svm);
+  const VfhViewDatabase test = shape_database(10, 2);  // boxes, cylinders and spheres
+  EXPECT_FALSE(recognizer.classify(signature_of(test, 0)).novelty.has_value());
+  recognizer.measure_novelty_gate();
+  ASSERT_TRUE(recognizer.novelty_gate().has_value());
+  int known_rejected = 0, spheres_rejected = 0;
+  for (std::size_t i = 0; i < test.size(); ++i) {
+    const ClassPrediction p = recognizer.classify(signature_of(test, i));
+    ASSERT_TRUE(p.novelty.has_value());
+    EXPECT_EQ(p.unknown, *p.novelty > 1.0) << i;
+    (test.records()[i].class_name == "sphere" ? spheres_rejected : known_rejected) += p.unknown;
+  }
+  EXPECT_LE(known_rejected, 2);    // of 20 unseen boxes and cylinders
+  EXPECT_GE(spheres_rejected, 9);  // of 10 spheres
+  // The model file keeps the gate; a file without one classifies without it.
+  const VfhRecognizer back = VfhRecognizer::deserialize(recognizer.serialize());
+  ASSERT_TRUE(back.novelty_gate().has_value());
+  EXPECT_EQ(back.novelty_gate()->limit, recognizer.novelty_gate()->limit);
+  EXPECT_EQ(back.serialize(), recognizer.serialize());
 }
 
 }  // namespace
