@@ -17,13 +17,12 @@ constexpr int kTileRows = 16, kTileColumns = 64;
 
 /// sums[x] = in[x] + ... + in[x + length - 1] for x < count - length + 1, built from runs of
 /// 1, 2, 4, ... entries (each from two of the last): a few vectorized adds per entry for any
-/// length, each sum in a fixed order.
-[[gnu::always_inline]] inline void window_sums(const float* in, int count, int length,
-                                               std::vector<float>& runs, std::vector<float>& sums) {
+/// length, each sum in a fixed order. `runs` and `sums` hold `count` entries each.
+[[gnu::always_inline]] inline void window_sums(const float* __restrict in, int count, int length,
+                                               float* __restrict runs, float* __restrict sums) {
   const auto n = std::size_t(count);
-  sums.assign(n, 0.f);
-  runs.assign(in, in + n);  // runs of 1
-  int covered = 0;          // entries of the window already in sums
+  for (std::size_t x = 0; x < n; ++x) sums[x] = 0.f, runs[x] = in[x];  // runs of 1
+  int covered = 0;  // entries of the window already in sums
   for (int run = 1; run <= length; run *= 2) {
     if (length & run) {  // this power of two is in the length: add the run after `covered`
       for (std::size_t x = 0; x + std::size_t(covered + run) <= n; ++x)
@@ -56,8 +55,9 @@ void window_moments(const std::vector<float>& image, int width, int height, int 
       const float* row = image.data() + (v + std::size_t(j)) * W;
       for (std::size_t u = 0; u < W; ++u) s1[u] += row[u], s2[u] += row[u] * row[u];
     }
-    window_sums(s1.data(), width, 2 * h + 1, runs, a);
-    window_sums(s2.data(), width, 2 * h + 1, runs, b);
+    runs.resize(W), a.resize(W), b.resize(W);
+    window_sums(s1.data(), width, 2 * h + 1, runs.data(), a.data());
+    window_sums(s2.data(), width, 2 * h + 1, runs.data(), b.data());
     for (int u = first; u < width - h; u += stride) {
       const float m = a[std::size_t(u - h)] * inv_n;
       const float var = b[std::size_t(u - h)] * inv_n - m * m;
@@ -252,7 +252,7 @@ struct MatchTile {
     for (int r = 0; r < th; ++r) {
       // The window's column sums slide down a row: add the row entering, drop the one left.
       if (r == 0) {
-        std::fill(column.begin(), column.end(), 0.f);
+        std::fill(column.begin(), column.begin() + ew, 0.f);
         for (int k = 0; k <= 2 * h; ++k) {
           const float* in = product.data() + std::size_t(k) * std::size_t(ew);
           for (int c = 0; c < ew; ++c) column[std::size_t(c)] += in[c];
@@ -263,7 +263,7 @@ struct MatchTile {
         for (int c = 0; c < ew; ++c) column[std::size_t(c)] += enter[c] - leave[c];
       }
       if ((v0 + r) % stride != 0) continue;  // a row the stream does not read
-      window_sums(column.data(), ew, 2 * h + 1, runs, sums);
+      window_sums(column.data(), ew, 2 * h + 1, runs.data(), sums.data());
       const std::size_t v = std::size_t(v0 + r);
       const float* m = mean.data() + v * std::size_t(W) + std::size_t(u0);
       const float* sd = inv_sd.data() + v * std::size_t(W) + std::size_t(u0);
@@ -330,10 +330,15 @@ void BlockMatcher::match(const std::vector<float>& ir, const std::vector<float>&
     if (!tile.find_span()) return;
     thread_local std::vector<float> product, column, score, runs, sums;
     thread_local std::vector<char> wanted;
-    product.resize(std::size_t(th + 2 * h) * std::size_t(tile.ew));
-    column.resize(std::size_t(tile.ew));
+    // Scratch that only grows: a vector grown again after shrinking zero-fills the difference.
+    auto at_least = [](std::vector<float>& v, std::size_t n) {
+      if (v.size() < n) v.resize(n);
+    };
+    at_least(product, std::size_t(th + 2 * h) * std::size_t(tile.ew));
+    at_least(column, std::size_t(tile.ew)), at_least(runs, column.size());
+    at_least(sums, column.size());
     // Every score a pixel reads is written below (its whole search range is wanted).
-    score.resize(std::size_t(tile.shifts) * std::size_t(tile.pixels));
+    at_least(score, std::size_t(tile.shifts) * std::size_t(tile.pixels));
     tile.mark_wanted(wanted);
     for (int d = tile.tile_lo; d <= tile.tile_hi; ++d)
       if (wanted[std::size_t(d - tile.tile_lo)])

@@ -79,21 +79,7 @@ void IrImage::render(const Frame& frame, const std::vector<float>& reflectance,
     }
   });
   // 2. Laser speckle modulates the light each surface point sends back.
-  const float contrast = float(config_.speckle_contrast);
-  if (contrast > 0.f)
-    parallel_for(std::size_t(H), threads, [&](std::size_t v) {
-      thread_local GaussianRow normal;
-      thread_local std::vector<std::uint64_t> keys;
-      const std::size_t row = v * std::size_t(W);
-      keys.resize(std::size_t(W));
-      for (int u = 0; u < W; ++u) {
-        const std::size_t id = frame.instance_id[row + std::size_t(u)];
-        keys[std::size_t(u)] = speckle_keys[id < speckle_keys.size() ? id : 0];
-      }
-      normal.fill(keys.data(), row, W);
-      for (int u = 0; u < W; ++u)
-        image[row + std::size_t(u)] *= std::max(0.f, 1.f + contrast * normal.x(u));
-    });
+  if (config_.speckle_contrast > 0) modulate_speckle(frame, speckle_keys, threads, image);
   // 3. The optics blur what reaches the sensor.
   gaussian_blur(image, W, H, config_.blur_sigma_px, threads);
   // 4. The sensor adds read noise and photon shot noise.
@@ -107,6 +93,34 @@ void IrImage::render(const Frame& frame, const std::vector<float>& reflectance,
       float& px = image[row + std::size_t(u)];
       px += std::sqrt(read2 + shot2 * std::max(px, 0.f)) * normal.x(u);
     }
+  });
+}
+
+void IrImage::modulate_speckle(const Frame& frame, const std::vector<std::uint64_t>& speckle_keys,
+                               int threads, std::vector<float>& image) const {
+  const int W = frame.width(), H = frame.height();
+  const float contrast = float(config_.speckle_contrast);
+  if (speckle_key_.size() != frame.size()) {
+    speckle_key_.assign(frame.size(), 0);
+    speckle_factor_.assign(frame.size(), Frame::kInvalid);  // NaN: never drawn
+  }
+  parallel_for(std::size_t(H), threads, [&](std::size_t v) {
+    const std::size_t row = v * std::size_t(W);
+    std::uint64_t* const key = speckle_key_.data() + row;
+    float* const factor = speckle_factor_.data() + row;
+    bool same = true;
+    for (int u = 0; u < W; ++u) {
+      const std::size_t id = frame.instance_id[row + std::size_t(u)];
+      const std::uint64_t k = speckle_keys[id < speckle_keys.size() ? id : 0];
+      same &= key[u] == k && factor[u] == factor[u];
+      key[u] = k;
+    }
+    if (!same) {
+      thread_local GaussianRow normal;
+      normal.fill(key, row, W);
+      for (int u = 0; u < W; ++u) factor[u] = std::max(0.f, 1.f + contrast * normal.x(u));
+    }
+    for (int u = 0; u < W; ++u) image[row + std::size_t(u)] *= factor[u];
   });
 }
 

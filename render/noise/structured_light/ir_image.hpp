@@ -32,8 +32,18 @@ class IrImage {
               const std::vector<std::uint64_t>& speckle_keys, int threads,
               std::vector<float>& image) const;
 
+  /// Not thread-safe: keeps the last frame's speckle (below) between calls.
+
  private:
+  void modulate_speckle(const Frame& frame, const std::vector<std::uint64_t>& speckle_keys,
+                        int threads, std::vector<float>& image) const;
+
   IrImageConfig config_;
+  /// Each pixel's speckle factor and the key it was drawn with: a row whose keys are all as in
+  /// the last frame (nothing in it moved against the camera) keeps its factors, the same
+  /// numbers a new draw gives.
+  mutable std::vector<std::uint64_t> speckle_key_;
+  mutable std::vector<float> speckle_factor_;
 };
 
 /// Laser speckle is the interference of the coherent light a rough surface scatters back: set
