@@ -43,7 +43,8 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # functions, which the Gaussian draws (counter_rng.hpp) need.
   set_source_files_properties(noise/pixel_stages.cpp noise/lateral_resample_row.cpp
     noise/counter_rng.cpp noise/window_links.cpp
-    noise/structured_light/block_matcher.cpp PROPERTIES COMPILE_OPTIONS
+    noise/structured_light/block_matcher.cpp noise/structured_light/projector_irradiance.cpp
+    PROPERTIES COMPILE_OPTIONS
     "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")
 endif()
 

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "common/parallel.hpp"
+#include "render/noise/structured_light/projector_irradiance.hpp"
 
 namespace kinsim {
 
@@ -57,26 +58,12 @@ void IrImage::render(const Frame& frame, const std::vector<float>& reflectance,
                      const std::vector<std::uint64_t>& speckle_keys, int threads,
                      std::vector<float>& image) const {
   const int W = frame.width(), H = frame.height();
-  image.assign(frame.size(), 0.f);
-  const Eigen::Vector3f projector(float(frame.sensor.baseline), 0.f, 0.f);
+  image.resize(frame.size());  // every pixel is written below
   const float ambient = float(config_.ambient);
-  // 1. The irradiance each surface point receives, as the camera's pixel centre sees it.
+  // 1. The light each surface point sends back, as the camera's pixel centre sees it.
   parallel_for(std::size_t(H), threads, [&](std::size_t v) {
-    for (int u = 0; u < W; ++u) {
-      const std::size_t i = v * std::size_t(W) + std::size_t(u);
-      const float rho = reflectance[i];
-      if (!std::isfinite(frame.gt_depth[i])) continue;  // nothing there to reflect
-      float signal = rho * ambient;
-      const float z = frame.depth[i];
-      if (std::isfinite(z)) {  // lit by the projector
-        const Eigen::Vector3f to_projector = projector - frame.points[i];
-        const float d2 = to_projector.squaredNorm();
-        const float cos_p = std::max(0.f, frame.normals[i].dot(to_projector)) / std::sqrt(d2);
-        const float column = float(u) - float(fb) / z;
-        signal += rho * cos_p / d2 * pattern.at(column, int(v));
-      }
-      image[i] = signal;
-    }
+    projector_irradiance_row(frame, reflectance.data(), pattern, float(fb), ambient, int(v),
+                             image.data() + v * std::size_t(W));
   });
   // 2. Laser speckle modulates the light each surface point sends back.
   if (config_.speckle_contrast > 0) modulate_speckle(frame, speckle_keys, threads, image);

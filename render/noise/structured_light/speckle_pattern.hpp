@@ -32,6 +32,15 @@ class SpecklePattern {
     return row[i] + t * (row[i + 1] - row[i]);
   }
 
+  /// The samples of row v (0 <= v < rows()), kOversampling per projector pixel from
+  /// first_column(): what at() interpolates, for loops that sample a whole row.
+  const float* row(int v) const {
+    return samples_.data() + std::size_t(v) * std::size_t(row_samples_);
+  }
+  int first_column() const { return first_column_; }
+  int rows() const { return rows_; }
+  int row_samples() const { return row_samples_; }
+
   /// Samples per projector pixel along a row: linear interpolation between samples a quarter
   /// pixel apart is within 1% of the Gaussian spots' exact profile.
   static constexpr int kOversampling = 4;
