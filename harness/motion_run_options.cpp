@@ -73,6 +73,8 @@ nlohmann::json MotionRunOptions::json() const {
           {"search_px", m.search_px},
           {"min_neighbours", m.min_neighbours},
           {"min_region_pixels", m.min_region_pixels},
+          {"min_depth_share", decimal(m.min_depth_share)},
+          {"restore_rim", m.restore_rim},
           {"normals", normals}};
 }
 

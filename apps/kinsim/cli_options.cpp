@@ -48,6 +48,12 @@ void add_motion_options(CLI::App* cmd, harness::MotionRunOptions& o) {
       ->capture_default_str();
   cmd->add_option("--min-region", m.min_region_pixels, "Smallest region kept (pixels)")
       ->capture_default_str();
+  cmd->add_option("--min-depth-share", m.min_depth_share,
+                  "Regions whose pixels turned only, save this share, are dropped (0: none)")
+      ->capture_default_str();
+  cmd->add_flag("--no-restore-rim{false}", m.restore_rim,
+                "The neighbour test's eroded rim stays off (changed pixels touching kept ones "
+                "come back by default)");
   cmd->add_option("--normals", o.normal_method, "Normals when needed: fast or exact")
       ->capture_default_str();
   cmd->add_option("--normal-radius", o.normal_radius, "Radius of exact normals (m)")

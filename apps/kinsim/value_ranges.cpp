@@ -48,6 +48,7 @@ constexpr ValueRange kRanges[] = {
     {"--search", 0, 64},
     {"--min-neighbours", 0, 1000},
     {"--min-region", 0, 1e7},
+    {"--min-depth-share", 0, 1},
     {"--normal-window", 1, 64},
     {"--extent-weight", 0, 1e6},
     {"--profile-share-weight", 0, 1e6},

@@ -255,6 +255,33 @@ void neighbour_row(const std::uint8_t* row, std::size_t stride, int width, int m
   counts[0] = changed, counts[1] = kept;
 }
 
+/// The neighbour test takes a pixel off every region's rim, where fewer neighbours can be
+/// inside it: a changed pixel that touches a kept one (8-neighbourhood of the padded kept image)
+/// comes back, so regions keep their outline while lone noise stays gone.
+KINSIM_SIMD_CLONES
+void restore_rim_row(const std::uint8_t* changed, const std::uint8_t* kept, std::size_t stride,
+                     int width, std::uint8_t* out) {
+  const std::uint8_t* up = kept - stride;
+  const std::uint8_t* down = kept + stride;
+  for (int u = 0; u < width; ++u) {
+    const bool touches = (up[u - 1] | up[u] | up[u + 1] | kept[u - 1] | kept[u] | kept[u + 1] |
+                          down[u - 1] | down[u] | down[u + 1]) != 0;
+    out[u] = touches ? changed[u] : std::uint8_t(0);
+  }
+}
+
+/// Sizes a padded image (height + 2 rows of `stride`) and zeroes its border; the row loops
+/// write every interior pixel.
+void pad_border(std::vector<std::uint8_t>& image, std::size_t stride, int height) {
+  image.resize(stride * std::size_t(height + 2));
+  std::fill(image.begin(), image.begin() + std::ptrdiff_t(stride), 0);
+  std::fill(image.end() - std::ptrdiff_t(stride), image.end(), 0);
+  for (int v = 1; v <= height; ++v) {
+    image[std::size_t(v) * stride] = 0;
+    image[std::size_t(v) * stride + stride - 1] = 0;
+  }
+}
+
 void check_frame(const OrganizedCloud& c, const NormalCloud& normals, const char* which) {
   if (!c.organized()) throw std::invalid_argument(std::string(which) + " cloud is not organized");
   if (!normals.normals.empty() && normals.normals.size() != c.size())
@@ -264,6 +291,25 @@ void check_frame(const OrganizedCloud& c, const NormalCloud& normals, const char
 }
 
 /// Each region's box, flag counts and the centroid of its points that moved here.
+/// Drops the regions in which fewer than `min_share` of the pixels changed depth, appeared or
+/// vanished: the others carry both flags, the turn test's mark.
+void drop_turn_only_regions(std::vector<RegionSpan>& spans, const std::vector<int>& region_pixels,
+                            float min_share, std::vector<std::uint8_t>& mask) {
+  constexpr std::uint8_t kTurned = MotionFlags::kMovedHere | MotionFlags::kMovedAway;
+  std::size_t kept = 0;
+  for (const RegionSpan& s : spans) {
+    std::size_t by_depth = 0;
+    for (std::size_t q = s.begin; q < s.end; ++q)
+      by_depth += mask[std::size_t(region_pixels[q])] != kTurned;
+    if (float(by_depth) >= min_share * float(s.size())) {
+      spans[kept++] = s;
+      continue;
+    }
+    for (std::size_t q = s.begin; q < s.end; ++q) mask[std::size_t(region_pixels[q])] = 0;
+  }
+  spans.resize(kept);
+}
+
 void summarize_regions(const std::vector<RegionSpan>& spans, const std::vector<int>& region_pixels,
                        const OrganizedCloud& cur, MotionResult& r) {
   const int W = cur.width, H = cur.height;
@@ -372,7 +418,7 @@ void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_
   }
 
   // The change image, padded by a border of zeros so the neighbour test needs no bounds checks.
-  changed_.assign(stride * std::size_t(H + 2), 0);
+  pad_border(changed_, stride, H);
   r.width = W, r.height = H;
   r.mask.resize(n);
   const int threads = options_.threads;
@@ -394,21 +440,36 @@ void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_
       },
       kRowGrain);
   row_counts_.resize(2 * std::size_t(H));
+  const bool restore = options_.restore_rim;
+  if (restore) pad_border(kept_, stride, H);
   parallel_for(
       std::size_t(H), threads,
       [&](std::size_t v) {
+        std::uint8_t* out =
+            restore ? kept_.data() + (v + 1) * stride + 1 : r.mask.data() + v * std::size_t(W);
         neighbour_row(changed_.data() + (v + 1) * stride + 1, stride, W, options_.min_neighbours,
-                      r.mask.data() + v * std::size_t(W), &row_counts_[2 * v]);
+                      out, &row_counts_[2 * v]);
       },
       kRowGrain);
+  if (restore)
+    parallel_for(
+        std::size_t(H), threads,
+        [&](std::size_t v) {
+          restore_rim_row(changed_.data() + (v + 1) * stride + 1,
+                          kept_.data() + (v + 1) * stride + 1, stride, W,
+                          r.mask.data() + v * std::size_t(W));
+        },
+        kRowGrain);
   r.changed_pixels = r.kept_pixels = 0;
   for (int v = 0; v < H; ++v) {
     r.changed_pixels += std::size_t(row_counts_[2 * std::size_t(v)]);
     r.kept_pixels += std::size_t(row_counts_[2 * std::size_t(v) + 1]);
   }
 
-  const std::vector<RegionSpan> spans =
+  std::vector<RegionSpan> spans =
       connected_regions(r.mask, W, H, options_.min_region_pixels, region_pixels_);
+  if (normals && options_.min_depth_share > 0)
+    drop_turn_only_regions(spans, region_pixels_, options_.min_depth_share, r.mask);
 
   // Regions and moving points, one thread: sums in a fixed order.
   summarize_regions(spans, region_pixels_, cur, r);

@@ -37,10 +37,12 @@ struct MotionOptions {
   /// error turns static normals by several degrees far away. 0: the fixed angle alone.
   float turn_median_factor = 3.0f;
   /// Normals whose curvature (λ0 / (λ0 + λ1 + λ2)) exceeds this are not trusted for the turn
-  /// test: their window spans an edge or a crease, and moves with what is beside it. 0: off.
-  /// 0.12 keeps the ball's noisy normals (Kinect noise at 1.7 m) and drops those that mix two
-  /// surfaces, measured by `kinsim validate-motion`.
-  float max_curvature = 0.12f;
+  /// test: their window spans an edge or a crease and moves with what is beside it, or the
+  /// surface is too noisy at its depth for its normal to mean much. 0: off. 0.04, measured by
+  /// `kinsim validate-motion` on seeds 1-5 of the default sequence with `kinect` noise (with
+  /// min_neighbours 6 and min_depth_share 0.15 below): the worst pair's precision 0.963-0.972
+  /// (0.939-0.946 at 0.08, 0.905-0.931 at 0.12), its recall 0.911-0.924.
+  float max_curvature = 0.04f;
   /// A pixel with a return in one frame only moves (the brief of Bedkowski §5 and KTH: new and
   /// vanished points are dynamic).
   bool appear_vanish = true;
@@ -56,11 +58,19 @@ struct MotionOptions {
   float baseline = 0.075f;
   int shadow_margin_px = 4;
   /// KTH Algorithm 1's first clean-up: a moving pixel with fewer moving 8-neighbours is noise.
-  /// 5 rather than 4: on the default sequence (seeds 1-5) the worst pair's precision rises from
-  /// 0.968 to 0.975 on kinect-white and from 0.90 to 0.93 on kinect, recall falls by 0.4-1%.
-  int min_neighbours = 5;
+  /// 6 (KTH: 4) against the structured-light sensor's correlated noise, which flags pixels in
+  /// clumps; with the rim restored (below) the regions keep their outline.
+  int min_neighbours = 6;
+  /// ... which also takes a pixel off every region's rim; with this on, a changed pixel that
+  /// touches a pixel the test kept comes back (hysteresis: lone noise stays gone).
+  bool restore_rim = true;
   /// The second: 8-connected regions with fewer pixels are dropped.
   int min_region_pixels = 40;
+  /// ... and regions whose pixels moved by their normals' turn alone, save a share below
+  /// this: a moving object changes the depth somewhere in its region (its rim, where it
+  /// comes nearer or leaves), while a patch of static surface whose correlated noise tilts
+  /// its normals changes none. 0: off.
+  float min_depth_share = 0.15f;
   int threads = 0;  ///< 0: all cores; results do not depend on it
 };
 
@@ -105,6 +115,7 @@ class MotionDetector {
  private:
   MotionOptions options_;
   std::vector<std::uint8_t> changed_;  ///< per-pixel test, padded by one pixel of zeros
+  std::vector<std::uint8_t> kept_;     ///< after the neighbour test, padded likewise
   std::vector<int> region_pixels_;     ///< flood-fill queue and each region's pixels
   std::vector<float> no_curvature_;    ///< zeros, for normals given without curvatures
   std::vector<int> row_counts_;        ///< per row: changed and kept pixels

@@ -81,12 +81,14 @@ TEST(MotionDetection, NoiseWithinTheKinectModelIsNoMotion) {
 /// Pixel (u, v) of the square at (u0, v0) of `size` pixels, less what the detector explains
 /// away: its outer ring, where the wall is seen a pixel away in the other frame (the lateral
 /// noise tolerance), and the corners of what remains (3 moving neighbours, fewer than 4).
+/// A moved patch's pixels less its ring, where the wall is seen a pixel away. (The neighbour
+/// test takes the inner square's corners, which have 3 moving neighbours; the restored rim
+/// gives them back.)
 bool inner(int u, int v, int u0, int v0, int size) {
   const int a = u0 + 1, b = u0 + size - 2, c = v0 + 1, d = v0 + size - 2;
-  if (u < a || u > b || v < c || v > d) return false;
-  return !((u == a || u == b) && (v == c || v == d));
+  return u >= a && u <= b && v >= c && v <= d;
 }
-constexpr std::size_t kInner30 = 28 * 28 - 4;
+constexpr std::size_t kInner30 = 28 * 28;
 
 TEST(MotionDetection, MovedPatchGivesItsOldAndNewPixels) {
   const OrganizedCloud a = frame(30, 40, 30), b = frame(90, 40, 30);
@@ -124,8 +126,8 @@ TEST(MotionDetection, MovedPatchGivesItsOldAndNewPixels) {
   EXPECT_NEAR(here.centroid.y(), (54.5 - 59.5) / 145.0 * 1.5, 1e-5);
   EXPECT_NEAR(here.centroid.z(), 1.5, 1e-6);
   ASSERT_EQ(r.moving_points.size(), kInner30);
-  EXPECT_EQ(r.moving_indices.front(), 41 * W + 92);
-  EXPECT_EQ(r.moving_points.front(), b.points[41 * W + 92]);
+  EXPECT_EQ(r.moving_indices.front(), 41 * W + 91);
+  EXPECT_EQ(r.moving_points.front(), b.points[41 * W + 91]);
 }
 
 TEST(MotionDetection, OverlapOfAFlatPatchNeedsTheNormalTest) {
@@ -137,7 +139,7 @@ TEST(MotionDetection, OverlapOfAFlatPatchNeedsTheNormalTest) {
   four.min_neighbours = 4;
   MotionDetector detector(four);
   MotionResult r = detector.detect(a, na, b, nb);
-  constexpr std::size_t kStrip = 8 * 28 - 4;  // a 10 x 30 strip less its ring and corners
+  constexpr std::size_t kStrip = 8 * 28;  // a 10 x 30 strip less its ring
   EXPECT_EQ(r.moving_pixels, 2 * kStrip);
   // Now the patch also turns by 30 deg: its overlap moves too.
   const Eigen::Vector3f turned(std::sin(0.5236f), 0.0f, -std::cos(0.5236f));
@@ -153,17 +155,39 @@ TEST(MotionDetection, OverlapOfAFlatPatchNeedsTheNormalTest) {
   EXPECT_EQ(r.moving_pixels, 2 * kStrip);
 }
 
+TEST(MotionDetection, ARegionThatOnlyTurnedIsNoise) {
+  // A patch stays where it is and only its normals turn by 30 deg: no pixel changes depth,
+  // as where a static surface's correlated noise tilts its normals.
+  const OrganizedCloud a = frame(30, 40, 30);
+  const NormalCloud na = facing(a);
+  NormalCloud nb = facing(a);
+  const Eigen::Vector3f turned(std::sin(0.5236f), 0.0f, -std::cos(0.5236f));
+  for (int v = 40; v < 70; ++v)
+    for (int u = 30; u < 60; ++u) nb.normals[std::size_t(v) * W + u] = turned;
+  EXPECT_EQ(MotionDetector().detect(a, na, a, nb).moving_pixels, 0u);
+  MotionOptions keep;
+  keep.min_depth_share = 0;
+  EXPECT_EQ(MotionDetector(keep).detect(a, na, a, nb).moving_pixels, 30u * 30u);
+  // With a share of its pixels that changed depth (a moved neighbour strip), the region stays.
+  OrganizedCloud b = a;
+  for (int v = 40; v < 70; ++v)
+    for (int u = 60; u < 70; ++u) b.points[std::size_t(v) * W + u] *= 0.8f;
+  const MotionResult r = MotionDetector().detect(a, na, b, nb);
+  EXPECT_GT(r.moving_pixels, 30u * 30u);
+  EXPECT_EQ(r.regions.size(), 1u);
+}
+
 TEST(MotionDetection, VanishedAndAppearedPixelsMove) {
   const OrganizedCloud a = frame(0, 0, 0);
   OrganizedCloud b = a;
   for (int v = 50; v < 70; ++v)
     for (int u = 20; u < 40; ++u) b.points[std::size_t(v) * W + u].setConstant(kNan);
   MotionResult r = MotionDetector().detect(a, {}, b, {});
-  // The 20 x 20 hole but its rim, where the wall is still seen a pixel away, and the corners.
-  EXPECT_EQ(count(r, MotionFlags::kMovedAway), 18u * 18u - 4u);
-  EXPECT_EQ(r.moving_pixels, 18u * 18u - 4u);
+  // The 20 x 20 hole but its rim, where the wall is still seen a pixel away.
+  EXPECT_EQ(count(r, MotionFlags::kMovedAway), 18u * 18u);
+  EXPECT_EQ(r.moving_pixels, 18u * 18u);
   r = MotionDetector().detect(b, {}, a, {});
-  EXPECT_EQ(count(r, MotionFlags::kMovedHere), 18u * 18u - 4u);
+  EXPECT_EQ(count(r, MotionFlags::kMovedHere), 18u * 18u);
   MotionOptions off;
   off.appear_vanish = false;
   EXPECT_EQ(MotionDetector(off).detect(a, {}, b, {}).moving_pixels, 0u);
@@ -202,12 +226,20 @@ TEST(MotionDetection, CleanUpDropsLonePixelsAndSmallRegions) {
   b.points[10 * W + 10] *= 0.5f;
   MotionResult r = MotionDetector().detect(a, {}, b, {});
   EXPECT_EQ(r.changed_pixels, 25u);
-  EXPECT_EQ(r.kept_pixels, 25u - 4u) << "the corners have 3 moving neighbours";
-  EXPECT_EQ(r.moving_pixels, 0u) << "21 pixels, under min_region_pixels";
+  EXPECT_EQ(r.kept_pixels, 9u) << "the 3 x 3 core; the rim's pixels have 3 or 5 moving neighbours";
+  EXPECT_EQ(r.moving_pixels, 0u) << "25 pixels with the rim restored, under min_region_pixels";
   MotionOptions small;
   small.min_region_pixels = 10;
   r = MotionDetector(small).detect(a, {}, b, {});
-  EXPECT_EQ(r.moving_pixels, 21u);
+  EXPECT_EQ(r.moving_pixels, 25u);
+  // Without the restored rim the neighbour test's core alone is left; the lone pixel never
+  // comes back (it touches no kept pixel).
+  small.restore_rim = false;
+  EXPECT_EQ(MotionDetector(small).detect(a, {}, b, {}).moving_pixels, 0u) << "9 < 10 pixels";
+  small.min_region_pixels = 5;
+  EXPECT_EQ(MotionDetector(small).detect(a, {}, b, {}).moving_pixels, 9u);
+  small.restore_rim = true;
+  r = MotionDetector(small).detect(a, {}, b, {});
   ASSERT_EQ(r.regions.size(), 1u);
   EXPECT_EQ(r.regions[0].u_min, 61);
   EXPECT_EQ(r.regions[0].v_max, 65);
