@@ -136,7 +136,8 @@ T
     recognize) cat <<'T' ;;
 The nearest training views of a segmented object cloud: class, instance, pose and chi-square,
 optionally re-ranked by the view's metric size and height profile (`--camera-pose`, `--rerank`,
-`--extent-weight`), as in the retrieval experiment.
+`--extent-weight`), as in the retrieval experiment; with the model's novelty gate, `novelty`
+and `unknown` as in classify.
 T
     *) echo "The \`kinsim $1\` subcommand." ;;
   esac

@@ -95,6 +95,13 @@ void run_recognize(const RecognizeOptions& a) {
     out["range"] = range;
     out["searched_distance"] = retrieval.nearest_distance(range);
   }
+  // The novelty gate looks at the nearest view over all distances, as classify does: matches
+  // are the views nearest in shape, `unknown` says whether any view is near enough to count.
+  if (const auto& gate = model.novelty_gate()) {
+    const float nearest = model.nearest(s, 1).front().distance;
+    out["novelty"] = gate->novelty(nearest);
+    out["unknown"] = gate->rejects(nearest);
+  }
   if (extent) out["extent"] = extent->figures();
   if (profile) out["profile"] = profile->figures();
   std::printf("%s\n", out.dump(2).c_str());

@@ -98,6 +98,8 @@ TEST_F(RecognitionCli, TrainClassifyRecognize) {
   ASSERT_EQ(r.code, 0) << r.err;
   const json rj = json::parse(r.out);
   ASSERT_EQ(rj.at("matches").size(), 3u);
+  EXPECT_EQ(rj.at("novelty").get<double>(), 0.0);
+  EXPECT_FALSE(rj.at("unknown").get<bool>());
   const json& best = rj.at("matches").at(0);
   EXPECT_EQ(best.at("chi_square").get<double>(), 0.0);
   EXPECT_EQ(best.at("instance"), record.at("instance"));
