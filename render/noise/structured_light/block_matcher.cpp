@@ -150,11 +150,13 @@ void BlockMatcher::search_ranges(const std::vector<float>& true_disparity, int w
   // Frame-sized scratch, kept between frames.
   std::vector<float>&lo = extent_[0], &hi = extent_[1];
   for (std::vector<float>* e : {&lo, &hi}) e->resize(N);
-  for (std::size_t i = 0; i < N; ++i) {
-    const float d = true_disparity[i];
-    lo[i] = std::isfinite(d) ? d : inf;
-    hi[i] = std::isfinite(d) ? d : -inf;
-  }
+  parallel_for(std::size_t(height), threads, [&](std::size_t v) {
+    for (std::size_t i = v * W; i < (v + 1) * W; ++i) {
+      const float d = true_disparity[i];
+      lo[i] = std::isfinite(d) ? d : inf;
+      hi[i] = std::isfinite(d) ? d : -inf;
+    }
+  });
   range.lo.resize(N);
   range.hi.resize(N);
   const int K = config_.search_margin_px;

@@ -133,18 +133,21 @@ void speckle_keys(const World& world, const Eigen::Isometry3d& world_from_camera
   }
 }
 
-void ir_reflectance(const Frame& frame, const std::vector<float>& by_instance,
+void ir_reflectance(const Frame& frame, const std::vector<float>& by_instance, int threads,
                     std::vector<float>& reflectance) {
   reflectance.resize(frame.size());
-  for (std::size_t i = 0; i < frame.size(); ++i) {
-    const std::uint16_t id = frame.instance_id[i];
-    if (id > 0 && id <= by_instance.size() && std::isfinite(by_instance[id - 1])) {
-      reflectance[i] = by_instance[id - 1];
-      continue;
+  const std::size_t W = std::size_t(frame.width());
+  parallel_for(std::size_t(frame.height()), threads, [&](std::size_t v) {
+    for (std::size_t i = v * W; i < (v + 1) * W; ++i) {
+      const std::uint16_t id = frame.instance_id[i];
+      if (id > 0 && id <= by_instance.size() && std::isfinite(by_instance[id - 1])) {
+        reflectance[i] = by_instance[id - 1];
+        continue;
+      }
+      const Rgb8& c = frame.rgb[i];
+      reflectance[i] = (0.299f * c[0] + 0.587f * c[1] + 0.114f * c[2]) / 255.f;
     }
-    const Rgb8& c = frame.rgb[i];
-    reflectance[i] = (0.299f * c[0] + 0.587f * c[1] + 0.114f * c[2]) / 255.f;
-  }
+  });
 }
 
 }  // namespace kinsim

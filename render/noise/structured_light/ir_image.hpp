@@ -58,7 +58,7 @@ void speckle_keys(const World& world, const Eigen::Isometry3d& world_from_camera
 
 /// Per-pixel IR reflectance of a frame: the object's `ir_reflectance` where its scene gives one
 /// (`by_instance[instance_id - 1]`, NaN = not given), else the surface colour's luma.
-void ir_reflectance(const Frame& frame, const std::vector<float>& by_instance,
+void ir_reflectance(const Frame& frame, const std::vector<float>& by_instance, int threads,
                     std::vector<float>& reflectance);
 
 }  // namespace kinsim

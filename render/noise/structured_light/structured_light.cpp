@@ -79,32 +79,36 @@ void StructuredLight::apply(Frame& frame, const Caster& caster, std::uint64_t se
   by_instance_.assign(objects.size(), Frame::kInvalid);
   for (std::size_t k = 0; k < objects.size(); ++k)
     if (objects[k].ir_reflectance) by_instance_[k] = float(*objects[k].ir_reflectance);
-  ir_reflectance(m, by_instance_, reflectance_);
+  ir_reflectance(m, by_instance_, threads, reflectance_);
   const CounterRng rng(seed, std::uint64_t(frame.index));
   speckle_keys(caster.world(), frame.world_from_camera, frame.time, seed, speckle_keys_);
   ir_image_.render(m, reflectance_, *pattern_, fb, rng, speckle_keys_, threads, ir_);
   times_.ir = lap();
   // 3. Matching, searched around the disparities the window's surfaces have.
   true_disparity_.resize(m.size());
-  for (std::size_t i = 0; i < m.size(); ++i)
-    true_disparity_[i] = float(fb / z_ref - fb / double(m.gt_depth[i]));  // NaN: no surface
+  parallel_for(std::size_t(m.height()), threads, [&](std::size_t v) {
+    const std::size_t W = std::size_t(m.width());
+    for (std::size_t i = v * W; i < (v + 1) * W; ++i)
+      true_disparity_[i] = float(fb / z_ref - fb / double(m.gt_depth[i]));  // NaN: no surface
+  });
   const int stride = std::max(1, m.width() / frame.width());
   matcher_.match(ir_, true_disparity_, reference_, stride, threads, disparity_);
   // 4. Depth from disparity, as the stream reports it.
-  report_depth(m, frame);
+  report_depth(m, frame, threads);
   times_.match = lap();
 }
 
 /// Depth of each stream pixel from its matching pixel's disparity: whole depth units, no
 /// return outside the range; points on the pixel's own ray; normals kept where depth is.
-void StructuredLight::report_depth(const Frame& m, Frame& frame) const {
+void StructuredLight::report_depth(const Frame& m, Frame& frame, int threads) const {
   const int W = frame.width(), H = frame.height();
   const int k = std::max(1, m.width() / W);
   const double fb = reference_.fb, inv_ref = fb / config_.matcher.reference_depth;
   const double unit = config_.quantization.depth_unit;
   const float lo = float(frame.sensor.min_range), hi = float(frame.sensor.max_range);
   const Eigen::Vector3f nan3 = Eigen::Vector3f::Constant(Frame::kInvalid);
-  for (int v = 0; v < H; ++v)
+  parallel_for(std::size_t(H), threads, [&](std::size_t row) {
+    const int v = int(row);
     for (int u = 0; u < W; ++u) {
       const std::size_t i = std::size_t(v) * std::size_t(W) + std::size_t(u);
       const int mu = std::min(m.width() - 1, k * u), mv = std::min(m.height() - 1, k * v);
@@ -124,6 +128,7 @@ void StructuredLight::report_depth(const Frame& m, Frame& frame) const {
       frame.depth[i] = z;
       frame.points[i] = frame.sensor.ray(float(u), float(v)) * z;
     }
+  });
 }
 
 }  // namespace kinsim

@@ -41,7 +41,7 @@ class StructuredLight {
  private:
   Frame& matching_frame(Frame& frame, const Caster& caster) const;
   void prepare_device(const SensorModel& matching, int threads) const;
-  void report_depth(const Frame& matching, Frame& frame) const;
+  void report_depth(const Frame& matching, Frame& frame, int threads) const;
 
   NoiseConfig config_;
   ProjectorShadow shadow_;
