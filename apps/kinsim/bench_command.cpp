@@ -44,6 +44,11 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--pcl-repeat", core->pcl_repeat,
                   "core: timed runs of the slow PCL baselines (median)")
       ->check(CLI::Range(1, 1000));
+  cmd->add_option("--load", core->load,
+                  "core: busy threads (a CPU- and memory-bound loop) kept running on other cores "
+                  "while kinsim, PCL and Open3D are timed, to measure under a shared machine's "
+                  "load (default 0)")
+      ->check(CLI::Range(0, 256));
   cmd->add_option("--plots", core->plots, "core: directory for SVG plots of time vs radius");
   cmd->callback([r] { run_bench(*r); });
 }

@@ -34,6 +34,7 @@ struct CoreBenchOptions {
   int threads = 0;
   int repeat = 5;      ///< timed kinsim runs per measurement (median reported)
   int pcl_repeat = 1;  ///< timed PCL runs for the slow baselines (seconds each)
+  int load = 0;        ///< busy threads kept running during the sections (busy_load.hpp)
   std::string json;
   std::string plots;  ///< directory for the SVG plots of time vs radius; empty: none
 };

@@ -27,6 +27,7 @@
 #include "core/search/organized_search.hpp"
 #include "harness/bench/bench.hpp"
 #include "harness/bench/bench_core_input.hpp"
+#include "harness/bench/busy_load.hpp"
 #include "harness/bench/open3d_baseline.hpp"
 #include "harness/bench/pcl_baseline.hpp"
 #include "harness/pictures/svg_plot.hpp"
@@ -655,16 +656,19 @@ std::vector<std::string> core_bench_sections() {
 
 nlohmann::json bench_core(const CoreBenchOptions& o) {
   if (o.repeat < 1 || o.pcl_repeat < 1) throw UsageError("--repeat and --pcl-repeat must be >= 1");
+  if (o.load < 0) throw UsageError("--load must be >= 0");
   for (const float r : o.radii)
     if (!(r > 0.0f)) throw UsageError("--radii: every radius must be > 0 (metres)");
   const std::vector<const Section*> run = selected(o);
   const int threads = resolve_threads(o.threads);
   nlohmann::json out;
+  /// The same load for every side's timings, so each ratio is from one set of conditions.
+  const BusyLoad load(o.load);
   std::printf(
       "kinsim %d runs (median, after one warm-up) vs PCL and Open3D %d (median; their baselines "
       "take seconds, so they run fewer times; the fast-normal and PCD baselines run %d), %d "
-      "threads\n",
-      o.repeat, o.pcl_repeat, o.repeat, threads);
+      "threads, load %d (busy threads beside them)\n",
+      o.repeat, o.pcl_repeat, o.repeat, threads, load.threads());
   std::printf("%-12s %-20s %6s %11s %11s %9s %10s  %s\n", "sensor", "section", "r(cm)", "kinsim ms",
               "PCL ms", "ratio", "target", "agreement / notes");
   const std::filesystem::path scratch =
@@ -692,6 +696,7 @@ nlohmann::json bench_core(const CoreBenchOptions& o) {
                     {"height", input.cloud.height},
                     {"valid_points", input.cloud.valid_count()}};
     per["threads"] = threads;
+    per["load"] = o.load;
     per["repeat"] = o.repeat;
     per["pcl_repeat"] = o.pcl_repeat;
     for (const Section* s : run) {

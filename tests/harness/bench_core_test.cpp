@@ -50,6 +50,7 @@ TEST_F(BenchCore, QuickRunWritesEverySection) {
   EXPECT_EQ(q["input"]["height"], 240);
   EXPECT_GT(q["input"]["valid_points"].get<int>(), 10000);
   EXPECT_GE(q["threads"].get<int>(), 1);
+  EXPECT_EQ(q["load"], 0);
 
   ASSERT_EQ(q["normals_exact"].size(), 1u);
   const nlohmann::json& exact = q["normals_exact"][0];
@@ -103,9 +104,26 @@ TEST_F(BenchCore, RealFrameBinnedToQvgaAndPlotted) {
   EXPECT_NE(svg.find("PCL normals-exact"), std::string::npos);
 }
 
+TEST_F(BenchCore, LoadIsRunAndRecorded) {
+  const fs::path json = dir_ / "core.json";
+  const Result r =
+      run("--sensor kinect-qvga --sections normals-exact --radii 0.01 --repeat 1 "
+          "--threads 2 --load 2 --json " +
+          json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("load 2"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(kinsim::testing::slurp(json));
+  const nlohmann::json& q = j["core"]["kinect-qvga"];
+  EXPECT_EQ(q["load"], 2);
+  EXPECT_EQ(q["threads"], 2);
+  ASSERT_EQ(q["normals_exact"].size(), 1u);
+  expect_timing_row(q["normals_exact"][0]);
+  EXPECT_GE(q["normals_exact"][0]["agreement"]["within_1e-4"].get<double>(), 0.999);
+}
+
 TEST_F(BenchCore, BadInputFailsWithOneLine) {
   for (const std::string args :
-       {"--cloud /nonexistent/frame.pcd", "--sections bogus", "--radii -0.01"}) {
+       {"--cloud /nonexistent/frame.pcd", "--sections bogus", "--radii -0.01", "--load -1"}) {
     const Result r = run("--sensor kinect-qvga --repeat 1 " + args);
     EXPECT_NE(r.code, 0) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
