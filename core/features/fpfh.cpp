@@ -37,7 +37,7 @@ constexpr int kSignature = 3 * kBins;
 void point_spfh(const Eigen::Vector3f& p, const Eigen::Vector3f& np,
                 const detail::Neighbourhood& nb, std::vector<std::int32_t>& codes,
                 std::vector<std::uint32_t>& special, detail::RepeatedSums& sums, float* h) {
-  const std::size_t k = nb.size();
+  const std::size_t k = nb.geometry_size;
   codes.resize(k);
   special.resize(k);
   const detail::PairSource source{p.x(), p.y(), p.z(), np.x(), np.y(), np.z()};
@@ -103,7 +103,10 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
   /// every point is a query), a flag per point set by any task (the same value, so the result
   /// does not depend on the order tasks run in).
   std::vector<int> row(n, -1), rows;
-  if (is_every_point(indices, n)) {
+  /// Every point a query: the SPFHs are stored by point index, so a neighbour's index is its
+  /// row (no lookup per neighbour); otherwise in the order of `rows`.
+  const bool by_point = is_every_point(indices, n);
+  if (by_point) {
     for (std::size_t i = 0; i < n; ++i)
       if (in.points[i].allFinite()) row[i] = int(rows.size()), rows.push_back(int(i));
   } else {
@@ -121,7 +124,7 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
         row[i] = int(rows.size()), rows.push_back(int(i));
   }
 
-  std::vector<float> spfh = huge_page_vector<float>(rows.size() * kSignature);
+  std::vector<float> spfh = huge_page_vector<float>((by_point ? n : rows.size()) * kSignature);
   parallel_for_chunks(rows.size(), threads, 64, [&](std::size_t b, std::size_t e) {
     detail::Neighbourhood nb;
     std::vector<std::int32_t> codes;
@@ -129,19 +132,24 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
     detail::RepeatedSums sums;
     for (std::size_t r = b; r < e; ++r) {
       const std::size_t p = std::size_t(rows[r]);
-      finder.find(p, radius, nb);
-      finder.gather_geometry(nb);
-      point_spfh(in.points[p], in.normals[p], nb, codes, special, sums, &spfh[r * kSignature]);
+      finder.find_geometry(p, radius, nb);
+      point_spfh(in.points[p], in.normals[p], nb, codes, special, sums,
+                 &spfh[(by_point ? p : r) * kSignature]);
     }
   });
 
   std::vector<FpfhSignature> out = huge_page_vector<FpfhSignature>(indices.size());
   detail::describe_queries<std::vector<int>>(
       in, finder, indices, radius, threads, 64, out,
-      [&](std::size_t k, const detail::Neighbourhood& nb, std::vector<int>& nb_rows) {
-        nb_rows.resize(nb.size());
-        for (std::size_t j = 0; j < nb.size(); ++j) nb_rows[j] = row[nb.index[j]];
-        weight_spfh(spfh.data(), nb_rows.data(), nb.sqr_distance.data(), nb.size(), out[k].data());
+      [&](std::size_t k, const detail::Neighbourhood& nb, std::vector<int>& scratch) {
+        const std::size_t m = nb.size();
+        const int* nb_rows = nb.index.data();
+        if (!by_point) {
+          if (scratch.size() < m) scratch.resize(m);
+          for (std::size_t j = 0; j < m; ++j) scratch[j] = row[nb.index[j]];
+          nb_rows = scratch.data();
+        }
+        weight_spfh(spfh.data(), nb_rows, nb.sqr_distance.data(), m, out[k].data());
       });
   return out;
 }

@@ -75,6 +75,37 @@ __attribute__((target("avx512f"))) std::size_t scan_row_avx512(
   }
   return n;
 }
+
+/// scan_row_avx512, writing the kept pixels' points and normals to out[0..5] instead of their
+/// indices and distances.
+__attribute__((target("avx512f"))) std::size_t scan_row_geometry_avx512(
+    const float* const* __restrict from, int first, int count, float qx, float qy, float qz,
+    float r2, float* const* __restrict out, std::size_t at) {
+  const __m512 px = _mm512_set1_ps(qx), py = _mm512_set1_ps(qy), pz = _mm512_set1_ps(qz);
+  const __m512 limit = _mm512_set1_ps(r2);
+  std::size_t n = at;
+  for (int c = 0; c < count; c += 16) {
+    const __mmask16 lanes =
+        count - c >= 16 ? __mmask16(0xffff) : __mmask16((1u << (count - c)) - 1);
+    const int o = first + c;
+    const __m512 x = _mm512_maskz_loadu_ps(lanes, from[0] + o);
+    const __m512 y = _mm512_maskz_loadu_ps(lanes, from[1] + o);
+    const __m512 z = _mm512_maskz_loadu_ps(lanes, from[2] + o);
+    const __m512 dx = _mm512_sub_ps(px, x), dy = _mm512_sub_ps(py, y), dz = _mm512_sub_ps(pz, z);
+    const __m512 d2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)),
+                                    _mm512_mul_ps(dz, dz));
+    const __mmask16 keep = _mm512_mask_cmp_ps_mask(lanes, d2, limit, _CMP_LT_OQ);
+    if (keep == 0) continue;
+    _mm512_storeu_ps(out[0] + n, _mm512_maskz_compress_ps(keep, x));
+    _mm512_storeu_ps(out[1] + n, _mm512_maskz_compress_ps(keep, y));
+    _mm512_storeu_ps(out[2] + n, _mm512_maskz_compress_ps(keep, z));
+    for (int a = 3; a < 6; ++a)
+      _mm512_storeu_ps(out[a] + n,
+                       _mm512_maskz_compress_ps(keep, _mm512_maskz_loadu_ps(keep, from[a] + o)));
+    n += std::size_t(__builtin_popcount(keep));
+  }
+  return n - at;
+}
 #endif
 
 using ScanRow = std::size_t (*)(const float*, const float*, const float*, int, int, float, float,
@@ -91,6 +122,14 @@ KINSIM_SIMD_CLONES
 void gather(const float* __restrict from, const int* __restrict index, std::size_t count,
             float* __restrict to) {
   for (std::size_t k = 0; k < count; ++k) to[k] = from[index[k]];
+}
+
+/// The bucket of each distance (the loop vectorizes; the counting after it does not).
+KINSIM_SIMD_CLONES
+void bucket_of(const float* __restrict sqr_distance, std::size_t n, float scale, std::uint32_t last,
+               std::uint32_t* __restrict bucket) {
+  for (std::size_t k = 0; k < n; ++k)
+    bucket[k] = std::min(last, std::uint32_t(sqr_distance[k] * scale));
 }
 
 /// Stable: equal distances keep their order.
@@ -159,6 +198,35 @@ void NeighbourhoodFinder::gather_geometry(Neighbourhood& out) const {
   gather(nx_.data(), out.index.data(), n, out.nx.data());
   gather(ny_.data(), out.index.data(), n, out.ny.data());
   gather(nz_.data(), out.index.data(), n, out.nz.data());
+  out.geometry_size = n;
+}
+
+void NeighbourhoodFinder::find_geometry(std::size_t i, float radius, Neighbourhood& out) const {
+#ifdef KINSIM_SCAN_AVX512
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (avx512 && organized_ && organized_->cloud().points.size() == in_.points.size()) {
+    const PixelWindow win = organized_->window(i, radius);
+    const int width = organized_->cloud().width;
+    const int cols = win.u1 - win.u0 + 1, rows = win.v1 - win.v0 + 1;
+    const std::size_t capacity = std::size_t(std::max(0, cols)) * std::size_t(std::max(0, rows));
+    /// The arrays only grow, so a query costs no clearing.
+    std::vector<float>* arrays[6] = {&out.x, &out.y, &out.z, &out.nx, &out.ny, &out.nz};
+    if (out.x.size() < capacity + kScanSlack)
+      for (std::vector<float>* a : arrays) a->resize(capacity + kScanSlack);
+    const float* from[6] = {x_.data(), y_.data(), z_.data(), nx_.data(), ny_.data(), nz_.data()};
+    float* to[6] = {out.x.data(),  out.y.data(),  out.z.data(),
+                    out.nx.data(), out.ny.data(), out.nz.data()};
+    const float r2 = squared_radius(radius);
+    std::size_t n = 0;
+    for (int v = win.v0; v <= win.v1; ++v)
+      n += scan_row_geometry_avx512(from, v * width + win.u0, cols, x_[i], y_[i], z_[i], r2, to, n);
+    out.geometry_size = n;
+    return;
+  }
+#endif
+  find(i, radius, out);
+  gather_geometry(out);
+  out.geometry_size = out.size();
 }
 
 void NeighbourhoodFinder::sort_pcl_order(Neighbourhood& nb) {
@@ -173,7 +241,9 @@ void NeighbourhoodFinder::sort_pcl_order(Neighbourhood& nb) {
   if (!(largest > 0.0f)) return;  /// all at distance 0: index order is PCL's
   /// A stable counting sort on distance buckets (a monotone function of the distance, so the
   /// buckets come out in order), a few buckets per point, then an insertion sort that only
-  /// moves points within their bucket: linear time for the distances of a surface patch.
+  /// moves points within their bucket: linear time for the distances of a surface patch. (One
+  /// bucket per point is slower: a depth frame's distances cluster, and the insertion sort's
+  /// moves within the clusters outweigh the shorter prefix sum.)
   thread_local std::vector<std::uint32_t> start;
   thread_local std::vector<int> index;
   thread_local std::vector<float> sqr_distance;
@@ -182,10 +252,8 @@ void NeighbourhoodFinder::sort_pcl_order(Neighbourhood& nb) {
   const float scale = float(buckets) / largest;
   start.assign(buckets + 1, 0);
   bucket.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    bucket[k] = std::min(buckets - 1, std::uint32_t(nb.sqr_distance[k] * scale));
-    ++start[bucket[k] + 1];
-  }
+  bucket_of(nb.sqr_distance.data(), n, scale, buckets - 1, bucket.data());
+  for (std::size_t k = 0; k < n; ++k) ++start[bucket[k] + 1];
   for (std::uint32_t b = 0; b < buckets; ++b) start[b + 1] += start[b];
   index.resize(n);
   sqr_distance.resize(n);

@@ -23,7 +23,8 @@ namespace detail {
 struct Neighbourhood {
   std::vector<int> index;
   std::vector<float> sqr_distance;
-  std::vector<float> x, y, z, nx, ny, nz;  ///< filled by gather_geometry
+  std::vector<float> x, y, z, nx, ny, nz;  ///< filled by gather_geometry or find_geometry
+  std::size_t geometry_size = 0;           ///< how many of x … nz are neighbours
   bool pcl_order = false;                  ///< index and sqr_distance are in PCL's order
   std::size_t size() const { return index.size(); }
   PairTargets targets() const {
@@ -43,6 +44,11 @@ class NeighbourhoodFinder {
 
   /// Fills the neighbours' points and normals, in the order of nb.index.
   void gather_geometry(Neighbourhood& nb) const;
+
+  /// The neighbours' points and normals alone, in find()'s order, as x … nz and geometry_size
+  /// (index and sqr_distance are left as they were; x … nz may be longer than geometry_size):
+  /// what an SPFH needs, in one pass over the search window on an organized cloud.
+  void find_geometry(std::size_t i, float radius, Neighbourhood& out) const;
 
   /// Reorders index and sqr_distance into the order PCL's radius search returns: squared
   /// distance, ties by index. Expects a neighbourhood from find(), without geometry.
