@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -124,6 +125,21 @@ void gather(const float* __restrict from, const int* __restrict index, std::size
   for (std::size_t k = 0; k < count; ++k) to[k] = from[index[k]];
 }
 
+/// The largest of n squared distances (non-negative, not NaN), as the largest bit pattern: an
+/// integer maximum, which vectorizes (a float one does not, for NaN's sake).
+KINSIM_SIMD_CLONES
+float largest_of(const float* __restrict sqr_distance, std::size_t n) {
+  std::uint32_t largest = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &sqr_distance[k], 4);
+    largest = bits > largest ? bits : largest;
+  }
+  float f;
+  std::memcpy(&f, &largest, 4);
+  return f;
+}
+
 /// The bucket of each distance (the loop vectorizes; the counting after it does not).
 KINSIM_SIMD_CLONES
 void bucket_of(const float* __restrict sqr_distance, std::size_t n, float scale, std::uint32_t last,
@@ -236,8 +252,7 @@ void NeighbourhoodFinder::sort_pcl_order(Neighbourhood& nb) {
   /// The scan found the points in increasing index order, and the sorts below are stable, so
   /// equal distances stay ordered by index.
   if (n <= 32) return insertion_sort(nb.sqr_distance.data(), nb.index.data(), n);
-  float largest = 0.0f;
-  for (std::size_t k = 0; k < n; ++k) largest = std::max(largest, nb.sqr_distance[k]);
+  const float largest = largest_of(nb.sqr_distance.data(), n);
   if (!(largest > 0.0f)) return;  /// all at distance 0: index order is PCL's
   /// A stable counting sort on distance buckets (a monotone function of the distance, so the
   /// buckets come out in order), a few buckets per point, then an insertion sort that only
