@@ -1,6 +1,6 @@
 #pragma once
 /// The load generator of `kinsim bench core --load N`: N threads that keep N cores busy with a
-/// CPU-bound loop of the kind another engineer's build or benchmark runs (integer and float
+/// CPU-bound loop of the kind a concurrent build or benchmark runs (integer and float
 /// arithmetic over a working set larger than L1 and smaller than L2, plus a pass over a larger
 /// buffer that goes to the shared cache and memory), so the timed sections meet the contention a
 /// shared machine gives: fewer free cores than threads asked for, and a shared last-level cache.
