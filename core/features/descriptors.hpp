@@ -4,6 +4,8 @@
 /// FPFHEstimation give for the same points, normals and neighbourhoods.
 
 #include <array>
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,18 +34,25 @@ struct DescriptorInput {
   const RadiusSearch& search;
 };
 
+/// Called now and then while a descriptor runs, with the work done and the whole (points
+/// described, and for FPFH also the SPFHs made), from one thread at a time: a long run's progress
+/// line. Empty: never called.
+using DescriptorProgress = std::function<void(std::size_t done, std::size_t total)>;
+
 /// PFH of points[indices[k]] in entry k: every pair of the neighbourhood (the point included),
 /// each bin 100 / (n(n−1)/2) per pair. All NaN for an invalid point, all 0 for a point alone in
 /// its neighbourhood. `threads` 0 means all cores; results do not depend on it. Throws
 /// std::out_of_range for an index outside the cloud.
 std::vector<PfhSignature> compute_pfh(const DescriptorInput& in, const std::vector<int>& indices,
-                                      float radius, int threads = 0);
+                                      float radius, int threads = 0,
+                                      const DescriptorProgress& progress = {});
 
 /// FPFH of points[indices[k]] in entry k: the SPFHs of its neighbours weighted by 1 / squared
 /// distance (its own SPFH not added, as PCL does), each 11-bin block scaled to sum to 100 (all
 /// 0 when no neighbour is at a nonzero distance). All NaN for an invalid point.
 std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::vector<int>& indices,
-                                        float radius, int threads = 0);
+                                        float radius, int threads = 0,
+                                        const DescriptorProgress& progress = {});
 
 /// Writes signatures as PCL's savePCDFileBinary writes a PointCloud<PFHSignature125> (field
 /// "pfh", COUNT 125) or <FPFHSignature33> ("fpfh", COUNT 33): unorganized, one row each.

@@ -94,7 +94,8 @@ bool is_every_point(const std::vector<int>& indices, std::size_t n) {
 }  // namespace
 
 std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::vector<int>& indices,
-                                        float radius, int threads) {
+                                        float radius, int threads,
+                                        const DescriptorProgress& progress) {
   detail::check_query_indices(indices, in.points.size());
   const std::size_t n = in.points.size();
   const detail::NeighbourhoodFinder finder(in);
@@ -125,6 +126,7 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
   }
 
   std::vector<float> spfh = huge_page_vector<float>((by_point ? n : rows.size()) * kSignature);
+  detail::ProgressCounter done(progress, rows.size() + indices.size());
   parallel_for_chunks(rows.size(), threads, 64, [&](std::size_t b, std::size_t e) {
     detail::Neighbourhood nb;
     std::vector<std::int32_t> codes;
@@ -136,11 +138,12 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
       point_spfh(in.points[p], in.normals[p], nb, codes, special, sums,
                  &spfh[(by_point ? p : r) * kSignature]);
     }
+    done.add(e - b);
   });
 
   std::vector<FpfhSignature> out = huge_page_vector<FpfhSignature>(indices.size());
   detail::describe_queries<std::vector<int>>(
-      in, finder, indices, radius, threads, 64, out,
+      in, finder, indices, radius, threads, 64, out, done,
       [&](std::size_t k, const detail::Neighbourhood& nb, std::vector<int>& scratch) {
         const std::size_t m = nb.size();
         const int* nb_rows = nb.index.data();
@@ -151,6 +154,7 @@ std::vector<FpfhSignature> compute_fpfh(const DescriptorInput& in, const std::ve
         }
         weight_spfh(spfh.data(), nb_rows, nb.sqr_distance.data(), m, out[k].data());
       });
+  done.finish();
   return out;
 }
 

@@ -6,8 +6,10 @@
 /// distances as radius_search, in row-major order and without its sort, which PFH and SPFH do
 /// not need (their bins are counts). Any other search is asked through RadiusSearch.
 
+#include <atomic>
 #include <cstddef>
 #include <limits>
+#include <mutex>
 #include <vector>
 
 #include "common/parallel.hpp"
@@ -60,6 +62,30 @@ class NeighbourhoodFinder {
   std::vector<float> x_, y_, z_, nx_, ny_, nz_;
 };
 
+/// Work done so far, reported to a DescriptorProgress by whichever thread finishes a chunk and
+/// finds no other thread reporting (so the figures never go down), and once more at the end.
+class ProgressCounter {
+ public:
+  ProgressCounter(const DescriptorProgress& report, std::size_t total)
+      : report_(report), total_(total) {}
+  void add(std::size_t work) {
+    done_.fetch_add(work, std::memory_order_relaxed);
+    if (!report_ || !mutex_.try_lock()) return;
+    report_(done_.load(std::memory_order_relaxed), total_);
+    mutex_.unlock();
+  }
+  /// After the parallel loops: the last figure, from the calling thread.
+  void finish() {
+    if (report_) report_(done_.load(), total_);
+  }
+
+ private:
+  const DescriptorProgress& report_;
+  const std::size_t total_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex mutex_;
+};
+
 /// The per-query loop of PFH and FPFH: the queries `indices` in chunks of `grain` on `threads`
 /// threads, each valid query's neighbourhood in PCL's order passed to
 /// `describe(k, neighbourhood, scratch)` to fill out[k]; a query that is not a valid point or
@@ -67,7 +93,7 @@ class NeighbourhoodFinder {
 template <class Scratch, class Signature, class Describe>
 void describe_queries(const DescriptorInput& in, const NeighbourhoodFinder& finder,
                       const std::vector<int>& indices, float radius, int threads, std::size_t grain,
-                      std::vector<Signature>& out, Describe describe) {
+                      std::vector<Signature>& out, ProgressCounter& progress, Describe describe) {
   parallel_for_chunks(indices.size(), threads, grain, [&](std::size_t b, std::size_t e) {
     Neighbourhood nb;
     Scratch scratch;
@@ -81,6 +107,7 @@ void describe_queries(const DescriptorInput& in, const NeighbourhoodFinder& find
       NeighbourhoodFinder::sort_pcl_order(nb);
       describe(k, nb, scratch);
     }
+    progress.add(e - b);
   });
 }
 

@@ -61,7 +61,8 @@ void point_pfh(const detail::Neighbourhood& nb, std::vector<std::int32_t>& codes
 }  // namespace
 
 std::vector<PfhSignature> compute_pfh(const DescriptorInput& in, const std::vector<int>& indices,
-                                      float radius, int threads) {
+                                      float radius, int threads,
+                                      const DescriptorProgress& progress) {
   detail::check_query_indices(indices, in.points.size());
   const detail::NeighbourhoodFinder finder(in);
   std::vector<PfhSignature> out(indices.size());
@@ -69,11 +70,13 @@ std::vector<PfhSignature> compute_pfh(const DescriptorInput& in, const std::vect
     std::vector<std::int32_t> codes;
     std::vector<std::uint32_t> special;
   };
-  detail::describe_queries<Scratch>(in, finder, indices, radius, threads, 1, out,
+  detail::ProgressCounter done(progress, indices.size());
+  detail::describe_queries<Scratch>(in, finder, indices, radius, threads, 1, out, done,
                                     [&](std::size_t k, detail::Neighbourhood& nb, Scratch& s) {
                                       finder.gather_geometry(nb);
                                       point_pfh(nb, s.codes, s.special, out[k]);
                                     });
+  done.finish();
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include "core/features/vfh.hpp"
 #include "core/io/pcd_cloud.hpp"
 #include "core/search/organized_search.hpp"
+#include "harness/progress.hpp"
 #include "harness/tools/cloud_tools.hpp"
 #include "harness/usage.hpp"
 
@@ -118,10 +119,21 @@ void run_describe(const DescribeOptions& a) {
   }
   const core::DescriptorInput in{pcd.points, pcd.normals, *search};
   try {
-    if (a.descriptor == "pfh")
-      core::write_pfh_pcd(a.out, core::compute_pfh(in, indices, a.radius, a.threads));
-    else
-      core::write_fpfh_pcd(a.out, core::compute_fpfh(in, indices, a.radius, a.threads));
+    // A large radius on a full frame runs for minutes: a progress line after the first second.
+    std::optional<Progress> progress;
+    const core::DescriptorProgress report = [&](std::size_t done, std::size_t total) {
+      if (!progress) progress.emplace(a.descriptor, long(total), "points");
+      progress->step(long(done));
+    };
+    if (a.descriptor == "pfh") {
+      const auto signatures = core::compute_pfh(in, indices, a.radius, a.threads, report);
+      progress.reset();
+      core::write_pfh_pcd(a.out, signatures);
+    } else {
+      const auto signatures = core::compute_fpfh(in, indices, a.radius, a.threads, report);
+      progress.reset();
+      core::write_fpfh_pcd(a.out, signatures);
+    }
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }

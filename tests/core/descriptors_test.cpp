@@ -181,4 +181,36 @@ TEST(Descriptors, ResultsDoNotDependOnThreadCount) {
   }
 }
 
+TEST(Descriptors, ProgressRisesToTheWholeAndChangesNothing) {
+  const OrganizedCloud cloud = kinsim::testing::synthetic_frame(160, 120);
+  const OrganizedWindowSearch search(cloud);
+  const NormalCloud normals =
+      estimate_normals(cloud.points, search, 0.02f, cloud.viewpoint, /*threads=*/1);
+  const DescriptorInput in{cloud.points, normals.normals, search};
+  std::vector<int> queries;
+  for (int i = 0; i < int(cloud.size()); i += 13) queries.push_back(i);
+  for (const bool fpfh : {false, true}) {
+    std::vector<std::size_t> seen;
+    std::size_t whole = 0;
+    const DescriptorProgress report = [&](std::size_t done, std::size_t total) {
+      seen.push_back(done);
+      whole = total;
+    };
+    if (fpfh) {
+      const auto with = compute_fpfh(in, queries, 0.02f, 2, report);
+      const auto without = compute_fpfh(in, queries, 0.02f, 2);
+      EXPECT_EQ(0, std::memcmp(with.data(), without.data(), with.size() * sizeof(FpfhSignature)));
+      EXPECT_GT(whole, queries.size()) << "the SPFHs of the neighbours count too";
+    } else {
+      const auto with = compute_pfh(in, queries, 0.015f, 2, report);
+      const auto without = compute_pfh(in, queries, 0.015f, 2);
+      EXPECT_EQ(0, std::memcmp(with.data(), without.data(), with.size() * sizeof(PfhSignature)));
+      EXPECT_EQ(whole, queries.size());
+    }
+    ASSERT_FALSE(seen.empty());
+    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+    EXPECT_EQ(seen.back(), whole) << "the last report is the whole";
+  }
+}
+
 }  // namespace
