@@ -455,9 +455,14 @@ void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_
     parallel_for(
         std::size_t(H), threads,
         [&](std::size_t v) {
-          restore_rim_row(changed_.data() + (v + 1) * stride + 1,
-                          kept_.data() + (v + 1) * stride + 1, stride, W,
-                          r.mask.data() + v * std::size_t(W));
+          std::uint8_t* out = r.mask.data() + v * std::size_t(W);
+          const std::uint8_t* kept = kept_.data() + (v + 1) * stride + 1;
+          const int changed = row_counts_[2 * v], kept_here = row_counts_[2 * v + 1];
+          // Most rows: nothing changed, or everything that changed was kept.
+          if (changed == kept_here)
+            std::copy(kept, kept + W, out);
+          else
+            restore_rim_row(changed_.data() + (v + 1) * stride + 1, kept, stride, W, out);
         },
         kRowGrain);
   r.changed_pixels = r.kept_pixels = 0;
