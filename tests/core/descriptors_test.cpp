@@ -161,16 +161,27 @@ TEST(Descriptors, NaNNormalsLandInBinZeroAsInPcl) {
   EXPECT_NEAR(fpfh[0][22 + 5], 100.0f, 1e-4);
 }
 
-TEST(Descriptors, ResultsDoNotDependOnThreadCount) {
-  /// A small frame and radii that keep neighbourhoods to a few hundred points: PFH is
-  /// quadratic in the neighbourhood size.
-  const OrganizedCloud cloud = kinsim::testing::synthetic_frame(160, 120);
-  const OrganizedWindowSearch search(cloud);
-  const NormalCloud normals =
-      estimate_normals(cloud.points, search, 0.02f, cloud.viewpoint, /*threads=*/1);
-  const DescriptorInput in{cloud.points, normals.normals, search};
+/// A small frame with its 2 cm normals, and every step-th point as a query. With the radii below
+/// neighbourhoods hold a few hundred points: PFH is quadratic in the neighbourhood size.
+struct SmallFrame {
+  explicit SmallFrame(int step)
+      : cloud(kinsim::testing::synthetic_frame(160, 120)),
+        search(cloud),
+        normals(estimate_normals(cloud.points, search, 0.02f, cloud.viewpoint, /*threads=*/1)),
+        in{cloud.points, normals.normals, search} {
+    for (int i = 0; i < int(cloud.size()); i += step) queries.push_back(i);
+  }
+  const OrganizedCloud cloud;
+  const OrganizedWindowSearch search;
+  const NormalCloud normals;
+  const DescriptorInput in;
   std::vector<int> queries;
-  for (int i = 0; i < int(cloud.size()); i += 97) queries.push_back(i);
+};
+
+TEST(Descriptors, ResultsDoNotDependOnThreadCount) {
+  const SmallFrame frame(97);
+  const DescriptorInput& in = frame.in;
+  const std::vector<int>& queries = frame.queries;
   const auto pfh1 = compute_pfh(in, queries, 0.015f, 1);
   const auto fpfh1 = compute_fpfh(in, queries, 0.02f, 1);
   for (const int threads : {2, 5}) {
@@ -182,13 +193,9 @@ TEST(Descriptors, ResultsDoNotDependOnThreadCount) {
 }
 
 TEST(Descriptors, ProgressRisesToTheWholeAndChangesNothing) {
-  const OrganizedCloud cloud = kinsim::testing::synthetic_frame(160, 120);
-  const OrganizedWindowSearch search(cloud);
-  const NormalCloud normals =
-      estimate_normals(cloud.points, search, 0.02f, cloud.viewpoint, /*threads=*/1);
-  const DescriptorInput in{cloud.points, normals.normals, search};
-  std::vector<int> queries;
-  for (int i = 0; i < int(cloud.size()); i += 13) queries.push_back(i);
+  const SmallFrame frame(13);
+  const DescriptorInput& in = frame.in;
+  const std::vector<int>& queries = frame.queries;
   for (const bool fpfh : {false, true}) {
     std::vector<std::size_t> seen;
     std::size_t whole = 0;
