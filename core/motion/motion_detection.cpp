@@ -15,6 +15,12 @@ namespace kinsim::core {
 
 namespace {
 
+/// The per-pixel flags (MotionFlags), and where a pixel an explanation accounts for keeps them
+/// until the clean-up (shifted up by kExplainedShift): not motion by itself, but part of a
+/// moving region's rim when it touches one (see restore_rim_row).
+constexpr std::uint8_t kFlags = MotionFlags::kMovedHere | MotionFlags::kMovedAway;
+constexpr int kExplainedShift = 4;
+
 /// Rows per task: a VGA frame splits into a few dozen tasks, enough to balance two cores.
 constexpr std::size_t kRowGrain = 16;
 
@@ -230,7 +236,7 @@ struct Explanation {
       if (pv != cv && (cv ? shadowed(prev_z, u, zc) : shadowed(cur_z, u, zp)))
         flags[u] = 0;
       else if (search_px > 0 && nearby(u, v))
-        flags[u] = 0;
+        flags[u] = std::uint8_t(flags[u] << kExplainedShift);
     }
   }
 };
@@ -240,24 +246,29 @@ struct Explanation {
 /// min_neighbours changed 8-neighbours.
 KINSIM_SIMD_CLONES
 void neighbour_row(const std::uint8_t* row, std::size_t stride, int width, int min_neighbours,
-                   std::uint8_t* out, int counts[2]) {
+                   std::uint8_t* out, int counts[3]) {
   const std::uint8_t* up = row - stride;
   const std::uint8_t* down = row + stride;
-  int changed = 0, kept = 0;
+  int changed = 0, kept = 0, explained = 0;
+  auto on = [](std::uint8_t f) { return (f & kFlags) != 0; };
   for (int u = 0; u < width; ++u) {
-    const int count = (up[u - 1] != 0) + (up[u] != 0) + (up[u + 1] != 0) + (row[u - 1] != 0) +
-                      (row[u + 1] != 0) + (down[u - 1] != 0) + (down[u] != 0) + (down[u + 1] != 0);
-    const std::uint8_t f = count >= min_neighbours ? row[u] : std::uint8_t(0);
+    const int count = on(up[u - 1]) + on(up[u]) + on(up[u + 1]) + on(row[u - 1]) + on(row[u + 1]) +
+                      on(down[u - 1]) + on(down[u]) + on(down[u + 1]);
+    const std::uint8_t own = row[u] & kFlags;
+    const std::uint8_t f = count >= min_neighbours ? own : std::uint8_t(0);
     out[u] = f;
-    changed += row[u] != 0;
+    changed += own != 0;
     kept += f != 0;
+    explained += (row[u] >> kExplainedShift) != 0;
   }
-  counts[0] = changed, counts[1] = kept;
+  counts[0] = changed, counts[1] = kept, counts[2] = explained;
 }
 
 /// The neighbour test takes a pixel off every region's rim, where fewer neighbours can be
-/// inside it: a changed pixel that touches a kept one (8-neighbourhood of the padded kept image)
-/// comes back, so regions keep their outline while lone noise stays gone.
+/// inside it, and the lateral-noise explanation takes the outermost ring of a moving surface (a
+/// pixel away it saw itself): a changed or explained pixel that touches a kept one
+/// (8-neighbourhood of the padded kept image) comes back, so regions keep their outline while
+/// lone noise and static edges stay gone.
 KINSIM_SIMD_CLONES
 void restore_rim_row(const std::uint8_t* changed, const std::uint8_t* kept, std::size_t stride,
                      int width, std::uint8_t* out) {
@@ -266,7 +277,8 @@ void restore_rim_row(const std::uint8_t* changed, const std::uint8_t* kept, std:
   for (int u = 0; u < width; ++u) {
     const bool touches = (up[u - 1] | up[u] | up[u + 1] | kept[u - 1] | kept[u] | kept[u + 1] |
                           down[u - 1] | down[u] | down[u + 1]) != 0;
-    out[u] = touches ? changed[u] : std::uint8_t(0);
+    const std::uint8_t flags = (changed[u] & kFlags) | (changed[u] >> kExplainedShift);
+    out[u] = touches ? flags : std::uint8_t(0);
   }
 }
 
@@ -439,7 +451,7 @@ void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_
         why.apply(int(v), out, depths.data());
       },
       kRowGrain);
-  row_counts_.resize(2 * std::size_t(H));
+  row_counts_.resize(3 * std::size_t(H));
   const bool restore = options_.restore_rim;
   if (restore) pad_border(kept_, stride, H);
   parallel_for(
@@ -448,7 +460,7 @@ void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_
         std::uint8_t* out =
             restore ? kept_.data() + (v + 1) * stride + 1 : r.mask.data() + v * std::size_t(W);
         neighbour_row(changed_.data() + (v + 1) * stride + 1, stride, W, options_.min_neighbours,
-                      out, &row_counts_[2 * v]);
+                      out, &row_counts_[3 * v]);
       },
       kRowGrain);
   if (restore)
@@ -457,9 +469,9 @@ void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_
         [&](std::size_t v) {
           std::uint8_t* out = r.mask.data() + v * std::size_t(W);
           const std::uint8_t* kept = kept_.data() + (v + 1) * stride + 1;
-          const int changed = row_counts_[2 * v], kept_here = row_counts_[2 * v + 1];
+          const int* counts = &row_counts_[3 * v];
           // Most rows: nothing changed, or everything that changed was kept.
-          if (changed == kept_here)
+          if (counts[0] == counts[1] && counts[2] == 0)
             std::copy(kept, kept + W, out);
           else
             restore_rim_row(changed_.data() + (v + 1) * stride + 1, kept, stride, W, out);
@@ -467,8 +479,8 @@ void MotionDetector::detect(const OrganizedCloud& prev, const NormalCloud& prev_
         kRowGrain);
   r.changed_pixels = r.kept_pixels = 0;
   for (int v = 0; v < H; ++v) {
-    r.changed_pixels += std::size_t(row_counts_[2 * std::size_t(v)]);
-    r.kept_pixels += std::size_t(row_counts_[2 * std::size_t(v) + 1]);
+    r.changed_pixels += std::size_t(row_counts_[3 * std::size_t(v)]);
+    r.kept_pixels += std::size_t(row_counts_[3 * std::size_t(v) + 1]);
   }
 
   std::vector<RegionSpan> spans =

@@ -40,8 +40,9 @@ struct MotionOptions {
   /// test: their window spans an edge or a crease and moves with what is beside it, or the
   /// surface is too noisy at its depth for its normal to mean much. 0: off. 0.04, measured by
   /// `kinsim validate-motion` on seeds 1-5 of the default sequence with `kinect` noise (with
-  /// min_neighbours 6 and min_depth_share 0.15 below): the worst pair's precision 0.963-0.972
-  /// (0.939-0.946 at 0.08, 0.905-0.931 at 0.12), its recall 0.911-0.924.
+  /// min_neighbours 6 and min_depth_share 0.15 below, the rim restored from changed pixels
+  /// only): the worst pair's precision 0.963-0.972 (0.939-0.946 at 0.08, 0.905-0.931 at 0.12),
+  /// its recall 0.911-0.924.
   float max_curvature = 0.04f;
   /// A pixel with a return in one frame only moves (the brief of Bedkowski §5 and KTH: new and
   /// vanished points are dynamic).
@@ -61,8 +62,12 @@ struct MotionOptions {
   /// 6 (KTH: 4) against the structured-light sensor's correlated noise, which flags pixels in
   /// clumps; with the rim restored (below) the regions keep their outline.
   int min_neighbours = 6;
-  /// ... which also takes a pixel off every region's rim; with this on, a changed pixel that
-  /// touches a pixel the test kept comes back (hysteresis: lone noise stays gone).
+  /// ... which also takes a pixel off every region's rim, as the lateral-noise explanation
+  /// (search_px) takes a moving surface's outermost ring; with this on, a changed or explained
+  /// pixel that touches a pixel the test kept comes back (hysteresis: lone noise and static
+  /// edges stay gone). Seeds 1-5 of the default sequence on `kinect` noise, worst pair: recall
+  /// 0.911-0.924 -> 0.927-0.940, precision 0.963-0.972 -> 0.957-0.968 (explained pixels too,
+  /// against changed pixels only).
   bool restore_rim = true;
   /// The second: 8-connected regions with fewer pixels are dropped.
   int min_region_pixels = 40;

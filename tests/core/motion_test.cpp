@@ -139,7 +139,9 @@ TEST(MotionDetection, OverlapOfAFlatPatchNeedsTheNormalTest) {
   four.min_neighbours = 4;
   MotionDetector detector(four);
   MotionResult r = detector.detect(a, na, b, nb);
-  constexpr std::size_t kStrip = 8 * 28;  // a 10 x 30 strip less its ring
+  // A 10 x 30 strip less its corners: its ring, explained by the wall a pixel away, touches
+  // pixels the 4-neighbour test kept and comes back as the strip's rim.
+  constexpr std::size_t kStrip = 10 * 30 - 4;
   EXPECT_EQ(r.moving_pixels, 2 * kStrip);
   // Now the patch also turns by 30 deg: its overlap moves too.
   const Eigen::Vector3f turned(std::sin(0.5236f), 0.0f, -std::cos(0.5236f));
@@ -243,9 +245,13 @@ TEST(MotionDetection, CleanUpDropsLonePixelsAndSmallRegions) {
   ASSERT_EQ(r.regions.size(), 1u);
   EXPECT_EQ(r.regions[0].u_min, 61);
   EXPECT_EQ(r.regions[0].v_max, 65);
+  // With every changed pixel kept, the ring the wall explains touches kept pixels: the whole
+  // 7 x 7 blob; without the rim restored, the 5 x 5 changed pixels.
   MotionOptions everything;
   everything.min_neighbours = 0;
   everything.min_region_pixels = 1;
+  EXPECT_EQ(MotionDetector(everything).detect(a, {}, b, {}).moving_pixels, 49u);
+  everything.restore_rim = false;
   EXPECT_EQ(MotionDetector(everything).detect(a, {}, b, {}).moving_pixels, 25u);
 }
 
