@@ -302,17 +302,15 @@ void check_frame(const OrganizedCloud& c, const NormalCloud& normals, const char
     throw std::invalid_argument(std::string(which) + " curvatures do not match its points");
 }
 
-/// Each region's box, flag counts and the centroid of its points that moved here.
 /// Drops the regions in which fewer than `min_share` of the pixels changed depth, appeared or
 /// vanished: the others carry both flags, the turn test's mark.
 void drop_turn_only_regions(std::vector<RegionSpan>& spans, const std::vector<int>& region_pixels,
                             float min_share, std::vector<std::uint8_t>& mask) {
-  constexpr std::uint8_t kTurned = MotionFlags::kMovedHere | MotionFlags::kMovedAway;
   std::size_t kept = 0;
   for (const RegionSpan& s : spans) {
     std::size_t by_depth = 0;
     for (std::size_t q = s.begin; q < s.end; ++q)
-      by_depth += mask[std::size_t(region_pixels[q])] != kTurned;
+      by_depth += mask[std::size_t(region_pixels[q])] != kFlags;
     if (float(by_depth) >= min_share * float(s.size())) {
       spans[kept++] = s;
       continue;
@@ -322,6 +320,7 @@ void drop_turn_only_regions(std::vector<RegionSpan>& spans, const std::vector<in
   spans.resize(kept);
 }
 
+/// Each region's box, flag counts and the centroid of its points that moved here.
 void summarize_regions(const std::vector<RegionSpan>& spans, const std::vector<int>& region_pixels,
                        const OrganizedCloud& cur, MotionResult& r) {
   const int W = cur.width, H = cur.height;

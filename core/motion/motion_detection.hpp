@@ -123,7 +123,7 @@ class MotionDetector {
   std::vector<std::uint8_t> kept_;     ///< after the neighbour test, padded likewise
   std::vector<int> region_pixels_;     ///< flood-fill queue and each region's pixels
   std::vector<float> no_curvature_;    ///< zeros, for normals given without curvatures
-  std::vector<int> row_counts_;        ///< per row: changed and kept pixels
+  std::vector<int> row_counts_;        ///< per row: changed, kept and explained pixels
 };
 
 }  // namespace kinsim::core

@@ -97,10 +97,9 @@ void run_recognize(const RecognizeOptions& a) {
   }
   // The novelty gate looks at the nearest view over all distances, as classify does: matches
   // are the views nearest in shape, `unknown` says whether any view is near enough to count.
-  if (const auto& gate = model.novelty_gate()) {
-    const float nearest = model.nearest(s, 1).front().distance;
-    out["novelty"] = gate->novelty(nearest);
-    out["unknown"] = gate->rejects(nearest);
+  if (const std::optional<recognition::Novelty> n = model.novelty(s)) {
+    out["novelty"] = n->score;
+    out["unknown"] = n->unknown;
   }
   if (extent) out["extent"] = extent->figures();
   if (profile) out["profile"] = profile->figures();

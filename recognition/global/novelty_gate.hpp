@@ -14,6 +14,13 @@
 
 namespace kinsim::recognition {
 
+/// A query judged by the gate: its nearest training view's distance over the limit, and
+/// whether that makes it no trained class.
+struct Novelty {
+  double score = 0;
+  bool unknown = false;
+};
+
 struct NoveltyGate {
   double quantile = 0.99;    ///< of the held-out distances, the one the limit is
   float limit = 0;           ///< chi-square distance; a query beyond it is unknown
@@ -25,9 +32,10 @@ struct NoveltyGate {
   static NoveltyGate measure(const VfhViewDatabase& database, const ChiSquareIndex& index,
                              double quantile = 0.99, std::size_t max_views = 2000);
 
-  /// distance / limit: above 1 the query is unknown.
-  double novelty(float nearest_distance) const { return double(nearest_distance) / limit; }
-  bool rejects(float nearest_distance) const { return nearest_distance > limit; }
+  /// distance / limit, and unknown beyond the limit.
+  Novelty judge(float nearest_distance) const {
+    return {double(nearest_distance) / limit, nearest_distance > limit};
+  }
 };
 
 }  // namespace kinsim::recognition

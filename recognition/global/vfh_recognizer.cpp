@@ -43,12 +43,16 @@ ClassPrediction VfhRecognizer::classify(const core::VfhSignature& signature) con
   ClassPrediction out;
   out.class_name = database_.classes().at(static_cast<std::size_t>(p.label));
   out.confidence = p.confidence;
-  if (gate_) {
-    const float nearest = index_.nearest(signature.data(), 1).front().distance;
-    out.novelty = gate_->novelty(nearest);
-    out.unknown = gate_->rejects(nearest);
+  if (const std::optional<Novelty> n = novelty(signature)) {
+    out.novelty = n->score;
+    out.unknown = n->unknown;
   }
   return out;
+}
+
+std::optional<Novelty> VfhRecognizer::novelty(const core::VfhSignature& signature) const {
+  if (!gate_) return std::nullopt;
+  return gate_->judge(index_.nearest(signature.data(), 1).front().distance);
 }
 
 void VfhRecognizer::measure_novelty_gate(double quantile) {

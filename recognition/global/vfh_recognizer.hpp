@@ -45,6 +45,9 @@ class VfhRecognizer {
   /// it from then on, and the model file keeps it.
   void measure_novelty_gate(double quantile = 0.99);
   const std::optional<NoveltyGate>& novelty_gate() const { return gate_; }
+  /// The gate's verdict on a query (its nearest training view over all of them); none without
+  /// a gate.
+  std::optional<Novelty> novelty(const core::VfhSignature& signature) const;
   std::vector<ViewMatch> nearest(const core::VfhSignature& signature, std::size_t k) const;
 
   const VfhViewDatabase& database() const { return database_; }

@@ -26,13 +26,12 @@ class IrImage {
   /// the projector cannot light, points and normals the clean hits) into `image`.
   /// `reflectance[i]` is pixel i's IR reflectance in [0, 1]; `fb` is focal length times
   /// baseline in matching pixels x m. The sensor's noise is keyed by (rng, pixel), the laser
-  /// speckle by (`speckle_keys[instance id]`, pixel): see speckle_keys().
+  /// speckle by (`speckle_keys[instance id]`, pixel): see speckle_keys(). Not thread-safe:
+  /// keeps the last frame's speckle (below) between calls.
   void render(const Frame& frame, const std::vector<float>& reflectance,
               const SpecklePattern& pattern, double fb, const CounterRng& rng,
               const std::vector<std::uint64_t>& speckle_keys, int threads,
               std::vector<float>& image) const;
-
-  /// Not thread-safe: keeps the last frame's speckle (below) between calls.
 
  private:
   void modulate_speckle(const Frame& frame, const std::vector<std::uint64_t>& speckle_keys,
